@@ -9,6 +9,7 @@ packages=(
   sumo sumo-tools
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   python3 python3-matplotlib parallel
+  slurm-wlm munge
 )
 
 missing=()
