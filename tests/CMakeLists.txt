@@ -19,4 +19,10 @@ if(UAVCOSIM_BUILD_COSIM)
     gtest_discover_tests(cosim_tests DISCOVERY_TIMEOUT 60
       PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
+  # The sweep's Slurm front end against a real single-node Slurm started by the test (exit 77: skipped,
+  # with the reason, where slurm-wlm/munge are missing or we are not root).
+  add_test(NAME Sweep.SlurmJobArrayGivesTheSameSweepCsv
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm_sweep_test.sh $<TARGET_FILE:uavcosim> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Sweep.SlurmJobArrayGivesTheSameSweepCsv PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()

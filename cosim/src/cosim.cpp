@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -72,6 +73,55 @@ struct WindowStats {
   }
   [[nodiscard]] double backhaul_connected_frac() const {
     return steps > 0 ? static_cast<double>(connected_steps) / static_cast<double>(steps) : 0.0;
+  }
+};
+
+// Time to recover after a failure event, per class: the satisfied fraction at the last recorded step
+// before the event is the level to get back to; once it has dropped below that level, the first step at
+// or above it again ends the recovery. No drop: 0 s. Never back: null. No users before: null.
+struct RecoveryTracker {
+  struct ClassState {
+    std::optional<double> before;
+    bool dropped = false;
+    std::optional<double> recovery_s;
+    bool done = false;
+  };
+  double event_time_s = 0.0;
+  std::array<ClassState, 2> classes;  // premium, regular
+
+  RecoveryTracker(double time_s, const uav::QosMetrics& last_qos, bool recorded_before) : event_time_s(time_s) {
+    const std::array<const uav::ClassMetrics*, 2> metrics{&last_qos.premium, &last_qos.regular};
+    for (std::size_t c = 0; c < 2; ++c)
+      if (recorded_before && metrics[c]->users > 0) classes[c].before = metrics[c]->satisfied_frac;
+  }
+  // 1e-9: satisfied fractions are ratios of counts, equal levels compare equal.
+  void add(double time_s, const uav::QosMetrics& qos) {
+    const std::array<double, 2> now{qos.premium.satisfied_frac, qos.regular.satisfied_frac};
+    for (std::size_t c = 0; c < 2; ++c) {
+      ClassState& k = classes[c];
+      if (k.done || !k.before) continue;
+      if (!k.dropped && now[c] < *k.before - 1e-9) k.dropped = true;
+      if (k.dropped && now[c] >= *k.before - 1e-9) {
+        k.recovery_s = time_s - event_time_s;
+        k.done = true;
+      }
+    }
+  }
+  [[nodiscard]] std::optional<double> result(std::size_t c) const {
+    const ClassState& k = classes[c];
+    if (!k.before) return std::nullopt;
+    if (!k.dropped) return 0.0;
+    return k.recovery_s;
+  }
+  [[nodiscard]] json to_json() const {
+    json out = {{"time_s", event_time_s}};
+    const std::array<const char*, 2> names{"premium", "regular"};
+    for (std::size_t c = 0; c < 2; ++c) {
+      const std::optional<double> r = result(c);
+      out[names[c]] = {{"before_satisfied_frac", classes[c].before ? json(*classes[c].before) : json(nullptr)},
+                       {"recovery_s", r ? json(*r) : json(nullptr)}};
+    }
+    return out;
   }
 };
 
@@ -170,6 +220,7 @@ class SwarmSide {
     if (!failed.empty()) {
       swarm_.fail(failed);
       failures_fired_.push_back({{"time_s", now_s}, {"uav_ids", failed}});
+      recoveries_.emplace_back(now_s, last_qos_, recorded_any_);
     }
 
     const double substep_s = scenario_.sumo.step_length_s / scenario_.run.swarm_substeps;
@@ -209,6 +260,10 @@ class SwarmSide {
     summary["mean_distance_flown_m"] = mean_distance_flown_m();
     summary["warnings"] = warnings_;
     summary["failures_fired"] = failures_fired_;
+    json recovery = json::array();
+    for (const RecoveryTracker& r : recoveries_) recovery.push_back(r.to_json());
+    summary["recovery"] = recovery;
+    summary["recovery_s"] = {{"premium", worst_recovery_s(0)}, {"regular", worst_recovery_s(1)}};
     summary["channel_switches"] = switches_;
     summary["blocked_channel_switches"] = swarm_.blocked_switches();
     summary["infeasible_targets_mbps"] = infeasible;
@@ -226,6 +281,8 @@ class SwarmSide {
     const SwarmFigures figures{state.alive_count(), uav::min_alive_separation_m(state),
                                uav::backhaul_connected(state, scenario_.swarm.fleet.comm_range_m)};
     whole_.add(last_qos_, figures);
+    recorded_any_ = true;
+    for (RecoveryTracker& r : recoveries_) r.add(frame.time_s, last_qos_);
     // 1e-9 s slack: frame times are sums of steps in floating point.
     if (frame.time_s - begin_s_ >= converged_from_s() - 1e-9) converged_.add(last_qos_, figures);
     if (last_positions_m_.cols() == state.positions_m.cols())
@@ -235,6 +292,19 @@ class SwarmSide {
     if (users_every_ > 0 && frame.step % users_every_ == 0)
       recorder_.write_users(frame.time_s, frame.users, frame.ids, state, swarm_.association(), swarm_.qos());
     record_s_ += seconds_since(start);
+  }
+
+  // The longest recovery over the run's failure events; null when none fired, or when one never recovered
+  // (or had no users of the class before it).
+  [[nodiscard]] json worst_recovery_s(std::size_t c) const {
+    if (recoveries_.empty()) return nullptr;
+    double worst = 0.0;
+    for (const RecoveryTracker& r : recoveries_) {
+      const std::optional<double> v = r.result(c);
+      if (!v) return nullptr;
+      worst = std::max(worst, *v);
+    }
+    return worst;
   }
 
   // The converged window: the last run.converged_window_frac of the run.
@@ -274,6 +344,8 @@ class SwarmSide {
   json warnings_ = json::array();
   uav::QosMetrics last_qos_;
   json failures_fired_ = json::array();
+  std::vector<RecoveryTracker> recoveries_;
+  bool recorded_any_ = false;
   json switches_ = json::array();
   long peak_users_ = 0;
   std::set<double> targets_seen_;

@@ -1,8 +1,10 @@
 // uavcosim: the command line. `run` co-simulates a scenario; `linkbudget` reports what its targets
-// need of the radio; `keys` prints every scenario key with unit and default.
+// need of the radio; `keys` prints every scenario key with unit and default; `sweep`, `collect` and
+// `task` plan, run and aggregate many runs (sweep_commands.h).
 
 #include "cosim/cosim.h"
 #include "cosim/scenario.h"
+#include "cosim/sweep_commands.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -129,6 +131,24 @@ int main(int argc, char** argv) {
 
   CLI::App* keys = app.add_subcommand("keys", "Print every scenario key with unit and default (Markdown)");
 
+  cosim::SweepCommand sweep_args;
+  std::string sweep_dir, run_id;
+  CLI::App* sweep = app.add_subcommand("sweep", "Plan, run (N at a time, resumable) and collect a sweep of runs");
+  sweep->add_option("sweep_file", sweep_args.sweep_file, "Sweep file (TOML)")->required();
+  sweep->add_option("--out", sweep_args.out_dir, "Sweep folder (plan, runs/<id>/, sweep.csv); rerun to resume")->required();
+  sweep->add_option("--jobs", sweep_args.jobs, "Runs at a time (default: one per core; with --emit slurm: array limit)")
+      ->check(CLI::NonNegativeNumber);
+  sweep->add_option("--emit", sweep_args.emit, "Plan only, and print GNU parallel commands (jobs) or write slurm.sh (slurm)")
+      ->check(CLI::IsMember({"jobs", "slurm"}));
+  sweep->add_flag("--quiet", sweep_args.quiet, "No progress line");
+
+  CLI::App* collect = app.add_subcommand("collect", "Aggregate a sweep folder into sweep.csv (mean, sd, 95 % CI)");
+  collect->add_option("dir", sweep_dir, "Sweep folder")->required();
+
+  CLI::App* task = app.add_subcommand("task", "Run one planned run of a sweep (what --emit jobs/slurm call)");
+  task->add_option("dir", sweep_dir, "Sweep folder")->required();
+  task->add_option("id", run_id, "Run id (plan.csv)")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -144,6 +164,9 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (*sweep) return cosim::sweep_command(sweep_args);
+    if (*collect) return cosim::collect_command(sweep_dir);
+    if (*task) return cosim::task_command(sweep_dir, run_id);
     if (!mode.empty()) overrides.push_back("control.mode=" + mode);
     const cosim::Scenario scenario = cosim::load_scenario(scenario_path, overrides);
     if (*budget) {

@@ -187,6 +187,8 @@ const std::vector<Binding>& bindings() {
     b.push_back(real("run", "converged_window_frac", "-",
                      "The last fraction of the run averaged as `converged` in summary.json (the values after formation, as the paper reports them), (0, 1].",
                      [](Scenario& s) -> double& { return s.run.converged_window_frac; }));
+    b.push_back(flag("run", "failures", "Apply the [[failures]] events (false: none fire, e.g. a sweep with and without failures).",
+                     [](Scenario& s) -> bool& { return s.run.failures_enabled; }));
     b.push_back(integer("run", "threads", "-",
                         "Worker threads of the swarm's user loops, [0, 256], 0 = one per core; outputs do not depend on it.",
                         [](Scenario& s) -> int& { return s.swarm.threads; }));
@@ -616,6 +618,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     const auto it = where.find(key);
     throw ScenarioError((it != where.end() ? it->second : name + " (default value)") + ": " + message);
   }
+  if (!s.run.failures_enabled) s.failures.clear();
   uav::SwarmState probe = s.initial_state();
   try {
     probe.validate(s.swarm.radio.channels);

@@ -44,12 +44,13 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
 
 struct CommandResult {
   int exit_code = -1;
-  std::string output;  // stdout and stderr together
+  std::string output;  // stdout, and stderr unless asked not to
 };
 
-/// Runs the uavcosim binary with `args` (already shell-quoted where needed).
-inline CommandResult run_uavcosim(const std::string& args) {
-  const std::string command = std::string("'") + UAVCOSIM_BINARY + "' " + args + " 2>&1";
+/// Runs the uavcosim binary with `args` (already shell-quoted where needed); `output` has its stdout and,
+/// unless `stderr_too` is false, its stderr.
+inline CommandResult run_uavcosim(const std::string& args, bool stderr_too = true) {
+  const std::string command = std::string("'") + UAVCOSIM_BINARY + "' " + args + (stderr_too ? " 2>&1" : " 2>/dev/null");
   CommandResult result;
   std::FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;

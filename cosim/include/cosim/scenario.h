@@ -59,6 +59,7 @@ struct RunParams {
   int swarm_substeps = 1;               ///< Swarm steps per SUMO step [-], [1, 1000].
   double converged_window_frac = 1.0 / 3.0;  ///< The last fraction of the run whose averages summary.json
                                              ///< reports as `converged` (after formation) [-], (0, 1].
+  bool failures_enabled = true;         ///< `[run] failures`: false drops every [[failures]] event.
 };
 
 /// Everything a co-simulation run needs.

@@ -1,0 +1,70 @@
+#pragma once
+/// @file sweep_runner.h
+/// Running a planned sweep (sweep.h): each run is its own `uavcosim run` process (libsumo holds one
+/// simulation per process), N at a time on this machine, or one per job of GNU parallel or a Slurm array.
+///
+/// A run is done exactly when its `summary.json` says `"status": "complete"` (the run writes it last,
+/// atomically). Everything else is redone: a rerun of the same sweep after Ctrl-C, `kill -9` or a reboot
+/// skips the complete runs and redoes the rest from an emptied folder, so it ends with the same files as
+/// an uninterrupted sweep. A run that fails gets `failed.json` (exit code or signal, and the error line of
+/// its `run.log`) and the others go on.
+
+#include "cosim/sweep.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace cosim {
+
+/// Where a planned run stands.
+enum class RunState {
+  complete,  ///< summary.json says "complete"
+  failed,    ///< failed.json is there (the last attempt failed)
+  unfinished ///< never run, interrupted, or being run now
+};
+
+/// The state of run `run_id` of the sweep in `sweep_dir`.
+[[nodiscard]] RunState run_state(const std::filesystem::path& sweep_dir, const std::string& run_id);
+
+/// Runs one planned run to its end in a child `uavcosim run` process (`binary`), its output in
+/// run_dir(sweep_dir, run.id) (emptied first), stdout and stderr in its `run.log`; writes `failed.json`
+/// when it fails. Returns the child's exit code (128 + signal when killed). A complete run is left alone
+/// (returns 0).
+int run_planned(const SweepPlan& plan, const std::filesystem::path& sweep_dir, const std::string& run_id,
+                const std::filesystem::path& binary);
+
+struct SweepOptions {
+  int jobs = 0;          ///< Runs at a time [-], >= 0; 0 = one per core.
+  bool progress = false; ///< A progress line with ETA on stderr.
+};
+
+struct SweepOutcome {
+  std::size_t planned = 0, skipped = 0, ran = 0;
+  std::vector<std::string> failed_ids;
+  bool interrupted = false;  ///< SIGINT or SIGTERM stopped it; rerun to resume.
+};
+
+/// Runs every unfinished run of `plan` in `sweep_dir`, `options.jobs` at a time. SIGINT/SIGTERM stop
+/// launching, are passed to the running children, and return once they have exited.
+SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& sweep_dir,
+                           const std::filesystem::path& binary, const SweepOptions& options);
+
+/// One shell command per unfinished run, for GNU parallel: `'BINARY' task 'DIR' ID`.
+[[nodiscard]] std::vector<std::string> job_commands(const SweepPlan& plan, const std::filesystem::path& sweep_dir,
+                                                    const std::filesystem::path& binary);
+
+/// Writes `sweep_dir/slurm.sh`, a Slurm job array with one task per unfinished run (at most `jobs`
+/// at once when > 0), one CPU each, each task's output in `sweep_dir/slurm/task-<index>.out`. Returns
+/// its path and the number of tasks (0: nothing left to run, no script written).
+std::pair<std::filesystem::path, std::size_t> write_slurm_script(const SweepPlan& plan,
+                                                                 const std::filesystem::path& sweep_dir,
+                                                                 const std::filesystem::path& binary, int jobs);
+
+/// This process's own executable (/proc/self/exe).
+[[nodiscard]] std::filesystem::path self_executable();
+
+/// Quotes `text` for a POSIX shell.
+[[nodiscard]] std::string shell_quote(const std::string& text);
+
+}  // namespace cosim
