@@ -98,6 +98,18 @@ void check_key(const std::string& key, const std::string& where) {
                    "crowd.<element>.<id>.<attribute>)");
 }
 
+// A table's entries in the order the file writes them (toml++ iterates its tables in key order).
+std::vector<std::pair<std::string, const toml::node*>> in_file_order(const toml::table& table) {
+  std::vector<std::pair<std::string, const toml::node*>> entries;
+  for (const auto& [key, node] : table) entries.emplace_back(std::string(key.str()), &node);
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& x, const auto& y) {
+    const auto& a = x.second->source().begin;
+    const auto& b = y.second->source().begin;
+    return a.line != b.line ? a.line < b.line : a.column < b.column;
+  });
+  return entries;
+}
+
 std::string hex12(std::uint64_t h) { return fmt::format("{:012x}", h & 0xffffffffffffULL); }
 
 std::string read_bytes(const std::filesystem::path& file) {
@@ -220,8 +232,8 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
         for (const toml::node& v : *values) axis.values.push_back(render_toml(v, at, scenario_key));
         spec.axes.push_back(std::move(axis));
       };
-      for (const auto& [entry_key, value] : *table) {
-        const std::string entry(entry_key.str());
+      for (const auto& [entry, value_ptr] : in_file_order(*table)) {
+        const toml::node& value = *value_ptr;
         const std::string at = where_of(file, value);
         if (key == "set") {
           if (value.is_table()) check_quoted(entry, at);
@@ -237,11 +249,11 @@ SweepSpec load_sweep(const std::filesystem::path& file) {
         // [axes.<group>]: axes that advance together.
         if (group->empty()) throw SweepError(at + ": [axes." + entry + "] is empty: give it at least one axis");
         const std::size_t first = spec.axes.size();
-        for (const auto& [member_key, member] : *group) {
-          if (member.is_table())
-            throw SweepError(where_of(file, member) + ": [axes." + entry + "] \"" + std::string(member_key.str()) +
+        for (const auto& [member_key, member] : in_file_order(*group)) {
+          if (member->is_table())
+            throw SweepError(where_of(file, *member) + ": [axes." + entry + "] \"" + member_key +
                              "\": groups do not nest (and a dotted key must be quoted)");
-          read_axis(std::string(member_key.str()), member, entry);
+          read_axis(member_key, *member, entry);
         }
         for (std::size_t i = first + 1; i < spec.axes.size(); ++i)
           if (spec.axes[i].values.size() != spec.axes[first].values.size())

@@ -123,6 +123,32 @@ TEST(SweepPlan, RepetitionRAddsRToBothBaseSeedsAndZipPairsTheAxes) {
   }
 }
 
+TEST(SweepPlan, TheAxesOfAGroupAdvanceTogetherAsOneAxisOfTheProduct) {
+  const auto plan = plan_sweep(load_sweep(sweep_file(
+      "group", "[axes]\n\"qos.regular_target_mbps\" = [5.0, 10.0]\n[axes.fleet]\n\"uav.count\" = [2, 3, 4]\n"
+               "\"uav.capacity\" = [20, 30, 40]\n")));
+  ASSERT_EQ(plan.runs.size(), 6U);  // 2 x 3, not 2 x 3 x 3
+  for (const PlannedRun& r : plan.runs) {
+    ASSERT_EQ(r.axis_values.size(), 3U);
+    EXPECT_EQ(std::stoi(r.axis_values[2].value), 10 * std::stoi(r.axis_values[1].value)) << r.id;
+  }
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const PlannedRun& r : plan.runs) pairs.insert({r.axis_values[0].value, r.axis_values[1].value});
+  EXPECT_EQ(pairs.size(), 6U);
+  try {
+    (void)load_sweep(sweep_file("group-bad", "[axes.fleet]\n\"uav.count\" = [2, 3]\n\"uav.capacity\" = [20]\n"));
+    ADD_FAILURE() << "a group of unequal axes was accepted";
+  } catch (const SweepError& e) {
+    EXPECT_NE(std::string(e.what()).find("[axes.fleet] advance together and need one length"), std::string::npos) << e.what();
+  }
+  try {
+    (void)load_sweep(sweep_file("unquoted", "[axes]\nuav.count = [2, 3]\n"));
+    ADD_FAILURE() << "an unquoted dotted key was accepted";
+  } catch (const SweepError& e) {
+    EXPECT_NE(std::string(e.what()).find("a dotted key must be quoted"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepStats, StudentTQuantilesAndIntervalsMatchTheTables) {
   EXPECT_NEAR(student_t_975(1), 12.7062, 1e-4);
   EXPECT_NEAR(student_t_975(2), 4.3027, 1e-4);
