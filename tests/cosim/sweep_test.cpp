@@ -333,6 +333,17 @@ TEST(Sweep, TheEmittedGnuParallelJobsGiveTheSameSweepCsv) {
   EXPECT_EQ(none.output, "");
 }
 
+TEST(SweepDocs, DocsSweepsMdNamesEveryMetricOfSweepCsv) {
+  const std::string doc = read_text(testing::source_dir() / "docs/sweeps.md");
+  for (const SweepMetric& m : sweep_metrics()) {
+    // The converged_* rows are named by their first and last member.
+    const bool converged = m.name.rfind("converged_", 0) == 0 && m.name != "converged_min_uav_separation_m";
+    if (!converged) EXPECT_NE(doc.find("`" + m.name + "`"), std::string::npos) << m.name;
+  }
+  EXPECT_NE(doc.find("`converged_premium_served_frac`"), std::string::npos);
+  EXPECT_NE(doc.find("`converged_regular_mean_rate_mbps`"), std::string::npos);
+}
+
 TEST(Collect, AFolderThatIsNotASweepIsAClearError) {
   const auto result = run_uavcosim("collect " + quoted(fresh_dir("not-a-sweep")));
   EXPECT_EQ(result.exit_code, 1);

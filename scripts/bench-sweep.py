@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Throughput of `uavcosim sweep` on N cores against running the same runs one by one, and the start-up
+cost of one run.
+
+For each run length (simulated seconds of the base scenario), plans a sweep of RUNS repetitions (one
+point, RUNS seeds), runs it with `--jobs 1` and with `--jobs N` (N = the cores) into fresh folders,
+REPEATS times alternately, and prints the medians, the speed-up and the speed-up per core. The start-up
+cost is the wall time of `uavcosim keys` (loading the binary and its shared libraries, libsumo's ~220
+among them, and doing nothing) and of a run of 0.1 simulated seconds. Prints Markdown.
+
+    scripts/bench-sweep.py [--scenario routes/parade/parade.toml] [--runs 12] [--lengths 5,60] [--repeats 3]
+"""
+import argparse
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def wall(cmd):
+    start = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", default=os.path.join(ROOT, "routes/parade/parade.toml"))
+    parser.add_argument("--binary", default=os.path.join(ROOT, "build/release/cosim/uavcosim"))
+    parser.add_argument("--runs", type=int, default=12, help="runs per sweep")
+    parser.add_argument("--lengths", default="5,60", help="simulated seconds per run, comma separated")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--jobs", type=int, default=os.cpu_count())
+    args = parser.parse_args()
+    binary = os.path.abspath(args.binary)
+    if not os.path.exists(binary):
+        sys.exit(f"bench-sweep: {binary} not found: build first (scripts/build.sh release)")
+
+    work = tempfile.mkdtemp(prefix="uavcosim-bench-sweep-")
+    try:
+        libraries = subprocess.run(["ldd", binary], capture_output=True, text=True).stdout.count("=>")
+        keys = statistics.median(wall([binary, "keys"]) for _ in range(5))
+        tiny = statistics.median(
+            wall([binary, "run", args.scenario, "--out", os.path.join(work, "tiny"), "--quiet",
+                  "--set", "run.duration_s=0.1", "--set", "run.threads=1"]) for _ in range(5))
+        print(f"Machine: {platform.machine()}, {os.cpu_count()} cores; {platform.platform()}\n")
+        print(f"Start-up: `uavcosim keys` (load {libraries} shared libraries, do nothing) {keys * 1000:.0f} ms; "
+              f"a run of 0.1 simulated s of {os.path.relpath(args.scenario, ROOT)} {tiny * 1000:.0f} ms.\n")
+        print(f"| run length [simulated s] | runs | one by one (`--jobs 1`) [s] | `--jobs {args.jobs}` [s] | "
+              f"speed-up | per core |")
+        print("|---|---|---|---|---|---|")
+        for length in [float(x) for x in args.lengths.split(",")]:
+            sweep = os.path.join(work, f"sweep-{length:g}.toml")
+            with open(sweep, "w") as f:
+                f.write(f"base = '{os.path.abspath(args.scenario)}'\nrepetitions = {args.runs}\n"
+                        f"[set]\n\"run.duration_s\" = {length!r}\n\"run.record_users_every_s\" = 0.0\n")
+            times = {1: [], args.jobs: []}
+            for r in range(args.repeats):
+                for jobs in (1, args.jobs):
+                    out = os.path.join(work, f"out-{length:g}-{jobs}-{r}")
+                    times[jobs].append(wall([binary, "sweep", sweep, "--out", out, "--jobs", str(jobs), "--quiet"]))
+                    shutil.rmtree(out)
+            one, many = statistics.median(times[1]), statistics.median(times[args.jobs])
+            print(f"| {length:g} | {args.runs} | {one:.2f} | {many:.2f} | {one / many:.2f}x | "
+                  f"{one / many / args.jobs:.2f} |")
+        print(f"\nMedians of {args.repeats} alternating repeats; wall time of the whole `uavcosim sweep` "
+              f"(planning, runs, collect).")
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
