@@ -4,6 +4,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
+# Crowd keys edit SUMO's route files: pugixml keeps the rest of a document as it is; zlib reads .gz files.
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
 
 file(GLOB cosim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER cosim_sources EXCLUDE REGEX ".*/main\\.cpp$")
@@ -11,7 +14,7 @@ add_library(cosim STATIC ${cosim_sources})
 target_include_directories(cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim
   PUBLIC uav nlohmann_json::nlohmann_json
-  PRIVATE uavcosim_warnings SUMO::libsumocpp tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE uavcosim_warnings SUMO::libsumocpp tomlplusplus::tomlplusplus fmt::fmt pugixml::pugixml ZLIB::ZLIB)
 
 add_executable(uavcosim ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 target_link_libraries(uavcosim PRIVATE cosim CLI11::CLI11 fmt::fmt uavcosim_warnings)

@@ -84,9 +84,20 @@ json target_json(const uav::TargetReach& t) {
 
 }  // namespace
 
-std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario) {
+std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir) {
   switch (scenario.users.kind) {
-    case UserSource::Kind::sumo: return open_libsumo(scenario.sumo);
+    case UserSource::Kind::sumo: {
+      if (scenario.crowd.empty()) return open_libsumo(scenario.sumo);
+      std::error_code ec;
+      std::filesystem::create_directories(out_dir, ec);
+      if (ec) throw std::runtime_error("cannot create output folder " + out_dir.string() + ": " + ec.message());
+      remove_stale_summary(out_dir);
+      SumoLaunch launch = scenario.sumo;
+      // SUMO's command line wins over the .sumocfg: the new lists replace the configuration's.
+      const std::vector<std::string> args = prepare_crowd_files(scenario.sumo.config, scenario.crowd, scenario.crowd_changes, out_dir);
+      launch.extra_args.insert(launch.extra_args.end(), args.begin(), args.end());
+      return open_libsumo(launch);
+    }
     case UserSource::Kind::static_file:
       return std::make_unique<StaticPersonSource>(read_static_users(scenario.users.file), scenario.sumo.step_length_s);
   }
@@ -286,7 +297,21 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
                       const ProgressCallback& progress) {
   const auto wall_start = Clock::now();
   RunRecorder recorder(out_dir);
+  if (scenario.crowd.empty()) {
+    // Files an earlier run's crowd keys wrote: this run did not load them.
+    std::error_code ec;
+    std::filesystem::remove_all(out_dir / crowd_folder, ec);
+    if (ec) throw std::runtime_error("cannot remove old " + (out_dir / crowd_folder).string() + ": " + ec.message());
+  }
+  json changes = json::array();
+  for (const CrowdChange& c : scenario.crowd_changes)
+    changes.push_back({{"key", c.key},
+                       {"value", c.value},
+                       {"file", c.file},
+                       {"written", c.written},
+                       {"previous", c.previous ? json(*c.previous) : json(nullptr)}});
   json summary = {{"config", scenario.resolved()},
+                  {"crowd_overrides", changes},
                   {"scenario_file", scenario.file.string()},
                   {"sumo_version", source.version()},
                   {"seed", scenario.sumo.seed},

@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
     }
     const json report = cosim::link_budget_report(scenario);
     warn_infeasible(report);
-    auto source = cosim::open_person_source(scenario);
+    auto source = cosim::open_person_source(scenario, out_dir);
     cosim::ProgressCallback progress;
     if (!quiet && isatty(STDERR_FILENO)) progress = ProgressLine{};
     const json summary = cosim::run_cosimulation(scenario, *source, out_dir, progress);

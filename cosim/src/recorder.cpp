@@ -19,13 +19,18 @@ std::string io_error(const std::string& what, const std::filesystem::path& path)
 
 }  // namespace
 
+void remove_stale_summary(const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::remove(out_dir / "summary.json", ec);
+  if (ec) throw std::runtime_error("cannot remove old " + (out_dir / "summary.json").string() + ": " + ec.message());
+}
+
 RunRecorder::RunRecorder(std::filesystem::path out_dir) : out_dir_(std::move(out_dir)) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir_, ec);
   if (ec) throw std::runtime_error("cannot create output folder " + out_dir_.string() + ": " + ec.message());
   // A stale summary from an earlier run would claim these outputs complete while this run writes them.
-  std::filesystem::remove(out_dir_ / "summary.json", ec);
-  if (ec) throw std::runtime_error("cannot remove old " + (out_dir_ / "summary.json").string() + ": " + ec.message());
+  remove_stale_summary(out_dir_);
   open(timeseries_, "timeseries.csv",
        "time_s,users_premium,users_regular,served_frac_premium,served_frac_regular,mean_rate_premium_mbps,"
        "mean_rate_regular_mbps,satisfied_frac_premium,satisfied_frac_regular,fulfilment_premium,fulfilment_regular,"

@@ -2,6 +2,7 @@
 
 #include "cosim/static_source.h"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace cosim {
 namespace {
@@ -390,6 +392,56 @@ std::string known_keys_of(const std::string& section) {
   return keys;
 }
 
+// A crowd key's value as the XML attribute text: integers in decimal, floats in their shortest
+// round-trip form (0.8 -> "0.8", 300.0 -> "300"), booleans as true/false, strings as they are.
+std::string crowd_value_text(const toml::node& node, const std::string& where, const std::string& key) {
+  if (auto v = node.as_integer()) return std::to_string(v->get());
+  if (auto v = node.as_floating_point()) {
+    if (std::isnan(v->get())) throw ScenarioError(where + ": " + key + " must be a number, not nan");
+    return fmt::format("{}", v->get());
+  }
+  if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
+  if (auto v = node.as_string()) return v->get();
+  throw ScenarioError(where + ": " + key + " must be an integer, a float, a boolean or a string (the attribute's text)");
+}
+
+// "crowd.<element>.<id>.<attribute>" from its dot-separated parts after "crowd": the element is the
+// first, the attribute the last, the id what lies between (SUMO tags and attribute names have no dots,
+// ids may).
+CrowdOverride crowd_key(const std::vector<std::string>& parts, const std::string& where) {
+  std::string dotted;
+  for (const std::string& p : parts) dotted += (dotted.empty() ? "" : ".") + p;
+  CrowdOverride o;
+  o.where = where;
+  if (parts.size() >= 3) {
+    o.element = parts.front();
+    o.attribute = parts.back();
+    for (std::size_t i = 1; i + 1 < parts.size(); ++i) o.id += (i > 1 ? "." : "") + parts[i];
+  }
+  if (o.element.empty() || o.id.empty() || o.attribute.empty())
+    throw ScenarioError(where + ": crowd." + dotted +
+                        " is not a crowd key: write crowd.<element>.<id>.<attribute> (e.g. crowd.personFlow.premium.number), "
+                        "all three parts non-empty");
+  return o;
+}
+
+// The leaves of a [crowd] table as (dotted parts, value), e.g. personFlow.premium.number = 300.
+void crowd_leaves(const toml::table& table, std::vector<std::string>& path, const std::filesystem::path& file,
+                  std::vector<CrowdOverride>& out) {
+  for (const auto& [name, node] : table) {
+    path.emplace_back(name.str());
+    if (const toml::table* inner = node.as_table()) {
+      crowd_leaves(*inner, path, file, out);
+    } else {
+      const std::string w = where_of(file, node);
+      CrowdOverride o = crowd_key(path, w);
+      o.value = crowd_value_text(node, w, o.key());
+      out.push_back(std::move(o));
+    }
+    path.pop_back();
+  }
+}
+
 // lo < v <= hi checks on the cosim-level keys (the model's own keys are checked by uav::*::validate).
 void check(bool ok, const std::string& file, const std::string& section, const std::string& key,
            const std::string& rule, const std::map<std::string, std::string>& where) {
@@ -415,6 +467,8 @@ const std::vector<ScenarioKey>& scenario_keys() {
       }
       out.push_back(k);
     }
+    out.push_back({"crowd", "<element>.<id>.<attribute>", "-", "(none)",
+                   "A pattern, not a fixed key: sets that attribute of the element with that tag and `id` in the route-files and additional-files of [sumo] config, e.g. `personFlow.premium.number = 300`, or `--set crowd.personFlow.premium.number=300`. The value (integer, float, boolean or string) becomes the attribute's text; an attribute the element lacks is added; an element or id in none of the files is an error (docs/crowds.md)."});
     out.push_back({"failures", "time_s", "s", "(required)", "When the event fires, from the swarm's start, >= 0."});
     out.push_back({"failures", "fraction", "-", "-",
                    "Fraction of the fleet that fails, [0, 1]: lround(fraction × count) alive UAVs, chosen with [sumo] seed."});
@@ -471,6 +525,9 @@ json Scenario::resolved() const {
     events.push_back(event);
   }
   out["failures"] = events;
+  json crowd_section = json::object();
+  for (const CrowdOverride& o : crowd) crowd_section[o.element][o.id][o.attribute] = o.value;
+  out["crowd"] = crowd_section;
   return out;
 }
 
@@ -494,15 +551,34 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     toml::table parsed;  // { v = value }
   };
   std::vector<Override> parsed_overrides;
+  std::vector<CrowdOverride> crowd_overrides;  // from --set, in their order
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     const auto dot = o.find('.');
     Override parsed{"", "", "--set " + o, {}};
     if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-      throw ScenarioError(parsed.where + ": expected section.key=value");
+      throw ScenarioError(parsed.where + (o.starts_with("crowd.") ? ": expected crowd.<element>.<id>.<attribute>=value"
+                                                                  : ": expected section.key=value"));
     parsed.section = o.substr(0, dot);
     parsed.key = o.substr(dot + 1, eq - dot - 1);
     const std::string value = o.substr(eq + 1);
+    if (parsed.section == "crowd") {
+      try {
+        parsed.parsed = toml::parse("v = " + value);
+      } catch (const toml::parse_error&) {
+        parsed.parsed = toml::table{{"v", value}};
+      }
+      std::vector<std::string> parts;
+      const std::size_t first = parsed.key.find('.'), last = parsed.key.rfind('.');
+      if (first != std::string::npos && last != first)
+        parts = {parsed.key.substr(0, first), parsed.key.substr(first + 1, last - first - 1), parsed.key.substr(last + 1)};
+      else
+        parts = {parsed.key};
+      CrowdOverride c = crowd_key(parts, parsed.where);
+      c.value = crowd_value_text(*parsed.parsed.get("v"), parsed.where, c.key());
+      crowd_overrides.push_back(std::move(c));
+      continue;
+    }
     if (!find_binding(parsed.section, parsed.key))
       throw ScenarioError(parsed.where + ": [" + parsed.section + "] " + parsed.key + " is not a known key" +
                           (known_keys_of(parsed.section).empty() ? std::string(" (no such section)")
@@ -528,6 +604,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   }
   std::map<std::string, std::string> where;  // "section.key" -> "file:line:col"
   bool has_config = false;
+  std::vector<CrowdOverride> file_crowd;
   for (const auto& [section_key, section_node] : root) {
     const std::string section(section_key.str());
     if (section == "failures") {
@@ -535,9 +612,15 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       continue;
     }
     const toml::table* table = section_node.as_table();
+    if (section == "crowd") {
+      if (!table) throw ScenarioError(where_of(file, section_node) + ": [crowd] must be a table of <element>.<id>.<attribute> = value");
+      std::vector<std::string> path;
+      crowd_leaves(*table, path, file, file_crowd);
+      continue;
+    }
     if (!table || known_keys_of(section).empty())
       throw ScenarioError(where_of(file, section_node) + ": [" + section +
-                          "] is not a known section (known: users, sumo, run, uav, radio, qos, control, failures)");
+                          "] is not a known section (known: users, sumo, run, uav, radio, qos, control, failures, crowd)");
     for (const auto& [key_name, value] : *table) {
       const std::string key(key_name.str());
       const Binding* binding = find_binding(section, key);
@@ -552,6 +635,13 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     find_binding(o.section, o.key)->read(s, *o.parsed.get("v"), o.where);
     where[o.section + "." + o.key] = o.where;
     if (o.section == "sumo" && o.key == "config") has_config = true;
+  }
+  // One per key, the file's first and then every --set in order, so the last --set wins.
+  {
+    std::map<std::tuple<std::string, std::string, std::string>, CrowdOverride> by_key;
+    for (std::vector<CrowdOverride>* list : {&file_crowd, &crowd_overrides})
+      for (CrowdOverride& o : *list) by_key[{o.element, o.id, o.attribute}] = std::move(o);
+    for (auto& [k, o] : by_key) s.crowd.push_back(std::move(o));
   }
 
   // Cross-key checks, then the model's own validation with the file's names.
@@ -569,6 +659,10 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     if (!s.sumo.extra_args.empty())
       throw ScenarioError(where.at("sumo.extra_args") + ": [sumo] extra_args are SUMO options, but [users] source = \"static\"" +
                           users_source_at + " runs no SUMO: drop them");
+    if (!s.crowd.empty())
+      throw ScenarioError(s.crowd.front().where + ": " + s.crowd.front().key() +
+                          " changes SUMO's route files, but [users] source = \"static\"" + users_source_at +
+                          " takes fixed users from [users] file and runs no SUMO: drop the crowd keys or use source = \"sumo\"");
     if (where.count("users.file") == 0)
       throw ScenarioError(name + ": [users] file is missing (the CSV of fixed users that [users] source = \"static\" reads)");
     s.users.file = resolve_path(s.users.file);
@@ -578,6 +672,10 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
                           users_source_at + "): set source = \"static\" or drop the file");
     if (!has_config) throw ScenarioError(name + ": [sumo] config is missing (the .sumocfg to run)");
     s.sumo.config = resolve_path(s.sumo.config);
+    if (const auto arg = sets_input_files(s.sumo.extra_args); arg && !s.crowd.empty())
+      throw ScenarioError(where.at("sumo.extra_args") + ": [sumo] extra_args sets SUMO's input files (" + *arg + "), but " +
+                          s.crowd.front().key() + " (" + s.crowd.front().where +
+                          ") edits the files of [sumo] config: list the files in the .sumocfg instead");
   }
   check(s.sumo.step_length_s > 0.0 && s.sumo.step_length_s <= 10.0, name, "sumo", "step_length_s", "must be in (0, 10]", where);
   // SUMO keeps time in whole milliseconds, and so do static users (they share SUMO's clock).
@@ -634,6 +732,15 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       (void)read_static_users(s.users.file);
     } catch (const StaticUsersError& e) {
       throw ScenarioError(std::string(e.what()) + " ([users] file at " + where.at("users.file") + ")");
+    }
+  }
+  if (!s.crowd.empty()) {
+    // Read and applied now, in memory, so that a key that does not apply stops a run before it writes
+    // anything; the run applies them again when it writes the files (prepare_crowd_files).
+    try {
+      s.crowd_changes = plan_crowd_overrides(s.sumo.config, s.crowd);
+    } catch (const CrowdOverrideError& e) {
+      throw ScenarioError(e.what());
     }
   }
   return s;

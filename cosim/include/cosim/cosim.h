@@ -4,6 +4,7 @@
 ///
 /// Order of one run (Δ = sumo.step_length_s, h = Δ / run.swarm_substeps):
 ///
+///     OUT/crowd/ ← the route files crowd keys change (route_overrides.h), for SUMO to load instead
 ///     source ← open SUMO (libsumo in this process), or fixed users from a CSV (any PersonSource works)
 ///     swarm  ← Swarm(model, initial placement); failures ← FailureSchedule(events, seed)
 ///     step SUMO alone for run.warmup_s; t0 ← source.time  # the swarm's start
@@ -58,12 +59,17 @@ using ProgressCallback = std::function<void(const Progress&)>;
 
 /// Opens the users of `scenario`: libsumo loaded with `scenario.sumo` (`[users] source = "sumo"`), or
 /// the fixed users of `scenario.users.file` stepping at `scenario.sumo.step_length_s` (`"static"`).
+/// With crowd keys (`scenario.crowd`), first writes the files they change to `out_dir`/crowd/ and has
+/// SUMO load those (route_overrides.h); as that is the run's first write to `out_dir`, it removes a
+/// summary.json an earlier run left there. Without crowd keys it writes nothing.
 /// Throws SumoError when SUMO refuses its configuration, StaticUsersError when the users file no longer
-/// reads (load_scenario has checked it once), std::logic_error when libsumo is already open here.
-[[nodiscard]] std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario);
+/// reads (load_scenario has checked it once), CrowdOverrideError when the route files changed since the
+/// scenario loaded or cannot be written, std::logic_error when libsumo is already open here.
+[[nodiscard]] std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir);
 
 /// Runs `scenario` against `source` (from open_person_source, or any PersonSource), writing outputs to `out_dir`.
 /// Returns the summary written to summary.json. On any error, writes a failed summary and rethrows.
+/// A run without crowd keys removes the crowd/ folder an earlier run left in `out_dir`.
 nlohmann::json run_cosimulation(const Scenario& scenario, PersonSource& source, const std::filesystem::path& out_dir,
                                 const ProgressCallback& progress = {});
 

@@ -26,6 +26,11 @@ struct SwarmFigures {
   bool backhaul_connected = false;
 };
 
+/// Removes a summary.json an earlier run left in `out_dir` (if any): from the moment a run writes a
+/// file there, that summary would claim the folder's outputs complete. Throws std::runtime_error naming
+/// the file when it cannot.
+void remove_stale_summary(const std::filesystem::path& out_dir);
+
 class RunRecorder {
  public:
   /// Creates `out_dir` if needed, removes a stale summary.json, opens the .partial CSVs.

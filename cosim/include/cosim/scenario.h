@@ -9,6 +9,7 @@
 
 #include "cosim/crowd.h"
 #include "cosim/person_source.h"
+#include "cosim/route_overrides.h"
 #include "uav/swarm.h"
 
 #include <nlohmann/json.hpp>
@@ -74,10 +75,17 @@ struct Scenario {
   uav::SwarmParams swarm;      ///< Model parameters ([uav], [radio], [control]).
   QosTargets qos{60.0, 10.0};  ///< Class targets [Mbps] for vTypes without `qos.target_mbps`.
   std::vector<uav::FailureEvent> failures;
+  /// The `[crowd]` and `--set crowd.<element>.<id>.<attribute>=value` keys (route_overrides.h), one per
+  /// key (the last --set of a key wins over the file), sorted by element, id and attribute.
+  std::vector<CrowdOverride> crowd;
+  /// What they change in the files of `sumo.config`, found when the scenario loads (summary.json's
+  /// `crowd_overrides`); empty without crowd keys.
+  std::vector<CrowdChange> crowd_changes;
 
   /// The initial swarm state from `initial` (deterministic for a seed).
   [[nodiscard]] uav::SwarmState initial_state() const;
-  /// The fully resolved configuration, with the file's section and key names.
+  /// The fully resolved configuration, with the file's section and key names; `crowd` nests element →
+  /// id → attribute → the attribute text.
   [[nodiscard]] nlohmann::json resolved() const;
 };
 
@@ -94,8 +102,10 @@ struct ScenarioKey {
 [[nodiscard]] const std::vector<ScenarioKey>& scenario_keys();
 
 /// Reads, resolves and validates a scenario file. `overrides` are "section.key=value" strings applied
-/// on top of the file (value in TOML syntax; a bare word is a string). With `[users] source = "static"`
-/// the users file is read and checked here too, so a bad file stops a run before it writes anything.
+/// on top of the file (value in TOML syntax; a bare word is a string), "crowd.<element>.<id>.<attribute>=value"
+/// for crowd keys. With `[users] source = "static"` the users file is read and checked here too, and with
+/// crowd keys the route and additional files of `[sumo] config` (plan_crowd_overrides), so that a bad
+/// file or key stops a run before it writes anything.
 /// Throws ScenarioError.
 [[nodiscard]] Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
