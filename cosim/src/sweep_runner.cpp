@@ -59,19 +59,24 @@ const PlannedRun& find_run(const SweepPlan& plan, const std::string& run_id) {
   throw SweepError("run " + run_id + " is not in the plan of this sweep (plan.csv lists its runs)");
 }
 
-// The line of a run's log that says what went wrong: its last "error:" line, else its last line.
-std::string error_line(const std::filesystem::path& log) {
+// What a run's log says went wrong: from its last "error:" line to the end (SUMO's own message follows
+// ours on the next lines), else its last line; on one line.
+std::string error_text(const std::filesystem::path& log) {
   std::ifstream in(log);
-  std::string line, last, last_error;
-  while (std::getline(in, line)) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+  std::vector<std::string> lines;
+  std::size_t last_error = std::string::npos;
+  for (std::string line; std::getline(in, line);) {
     // A progress line rewritten in place keeps only its last version.
     if (const auto cr = line.rfind('\r'); cr != std::string::npos) line = line.substr(cr + 1);
+    while (!line.empty() && line.back() == ' ') line.pop_back();
     if (line.empty()) continue;
-    last = line;
-    if (line.find("error:") != std::string::npos) last_error = line;
+    if (line.find("error:") != std::string::npos) last_error = lines.size();
+    lines.push_back(line);
   }
-  std::string text = last_error.empty() ? last : last_error;
+  if (lines.empty()) return "(no output)";
+  std::string text;
+  for (std::size_t i = last_error == std::string::npos ? lines.size() - 1 : last_error; i < lines.size(); ++i)
+    text += (text.empty() ? "" : " ") + lines[i];
   if (text.size() > 2000) text = text.substr(0, 2000) + "…";
   return text;
 }
@@ -122,7 +127,7 @@ int finish_run(const std::filesystem::path& sweep_dir, const std::string& run_id
   json failed = {{"id", run_id},
                  {"exit_code", WIFEXITED(status) ? json(WEXITSTATUS(status)) : json(nullptr)},
                  {"signal", WIFSIGNALED(status) ? json(WTERMSIG(status)) : json(nullptr)},
-                 {"error", code == 0 ? std::string("exited 0 without a complete summary.json") : error_line(dir / "run.log")}};
+                 {"error", code == 0 ? std::string("exited 0 without a complete summary.json") : error_text(dir / "run.log")}};
   std::ofstream(dir / "failed.json") << failed.dump(1) << "\n";
   return code == 0 ? 1 : code;
 }

@@ -119,7 +119,9 @@ TEST(Scenario, InitialPlacementIsDeterministicAndInsideTheBox) {
 TEST(Scenario, EveryShippedScenarioFileLoads) {
   int loaded = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(source_dir() / "routes")) {
-    if (entry.path().extension() != ".toml") continue;
+    // Sweep files (*.sweep.toml) are planned by SweepFiles.EveryShippedSweepPlans.
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".toml" || name.ends_with(".sweep.toml")) continue;
     EXPECT_NO_THROW((void)load_scenario(entry.path())) << entry.path();
     ++loaded;
   }

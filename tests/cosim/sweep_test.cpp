@@ -2,6 +2,7 @@
 // resuming after SIGKILL, a failing point, and the GNU parallel front end over the same plan.
 
 #include "cosim/collect.h"
+#include "cosim/scenario.h"
 #include "cosim/sweep.h"
 #include "test_support.h"
 
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <fcntl.h>
 #include <csignal>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -26,7 +28,7 @@ using testing::read_text;
 using testing::run_uavcosim;
 using testing::write_file;
 
-const std::filesystem::path kSweep = fixture("sweeps/walk.toml");
+const std::filesystem::path kSweep = fixture("sweeps/walk.sweep.toml");
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
@@ -333,12 +335,39 @@ TEST(Sweep, TheEmittedGnuParallelJobsGiveTheSameSweepCsv) {
   EXPECT_EQ(none.output, "");
 }
 
+TEST(SweepFiles, EveryShippedSweepPlansAndEachOfItsPointsLoads) {
+  const std::map<std::string, std::size_t> expected_runs = {{"fig5.sweep.toml", 60},
+                                                            {"fig5-walking.sweep.toml", 60},
+                                                            {"rectangle-speed.sweep.toml", 60},
+                                                            {"mobility.sweep.toml", 150},
+                                                            {"reading-channels.sweep.toml", 50}};
+  std::size_t found = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(testing::source_dir() / "routes")) {
+    const std::string name = entry.path().filename().string();
+    if (!name.ends_with(".sweep.toml")) continue;
+    ++found;
+    const SweepPlan plan = plan_sweep(load_sweep(entry.path()));
+    ASSERT_TRUE(expected_runs.count(name)) << "a new shipped sweep: add it here and to docs/sweeps.md: " << name;
+    EXPECT_EQ(plan.runs.size(), expected_runs.at(name)) << name;
+    // Every point's values load (crowd keys name elements of the route files), before any SUMO runs.
+    for (const PlannedRun& r : plan.runs) {
+      if (r.repetition == 0) {
+        EXPECT_NO_THROW((void)load_scenario(plan.base, r.overrides)) << name << " " << r.id;
+      }
+    }
+    EXPECT_NE(read_text(testing::source_dir() / "docs/sweeps.md").find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(found, expected_runs.size());
+}
+
 TEST(SweepDocs, DocsSweepsMdNamesEveryMetricOfSweepCsv) {
   const std::string doc = read_text(testing::source_dir() / "docs/sweeps.md");
   for (const SweepMetric& m : sweep_metrics()) {
     // The converged_* rows are named by their first and last member.
     const bool converged = m.name.rfind("converged_", 0) == 0 && m.name != "converged_min_uav_separation_m";
-    if (!converged) EXPECT_NE(doc.find("`" + m.name + "`"), std::string::npos) << m.name;
+    if (!converged) {
+      EXPECT_NE(doc.find("`" + m.name + "`"), std::string::npos) << m.name;
+    }
   }
   EXPECT_NE(doc.find("`converged_premium_served_frac`"), std::string::npos);
   EXPECT_NE(doc.find("`converged_regular_mean_rate_mbps`"), std::string::npos);

@@ -8,7 +8,7 @@ binary=$1
 source_dir=$2
 here=$(cd "$(dirname "$0")" && pwd)
 cluster=$here/slurm-cluster.sh
-sweep=$source_dir/tests/fixtures/sweeps/walk.toml
+sweep=$source_dir/tests/fixtures/sweeps/walk.sweep.toml
 
 if ! why=$("$cluster" available 2>&1); then
   echo "SKIP: a real Slurm cannot run here: $why (scripts/setup.sh installs slurm-wlm and munge; it needs root)"
