@@ -80,7 +80,8 @@ void check_key(const std::string& key, const std::string& where) {
     std::vector<std::string> parts;
     std::stringstream in(key.substr(6));
     for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
-    const bool well_formed = parts.size() == 3 && std::none_of(parts.begin(), parts.end(), [](const std::string& p) {
+    // element . id . attribute; an id may hold dots itself (route_overrides.h).
+    const bool well_formed = parts.size() >= 3 && std::none_of(parts.begin(), parts.end(), [](const std::string& p) {
                                return p.empty();
                              }) && key.back() != '.';
     if (!well_formed)
