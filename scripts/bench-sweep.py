@@ -49,7 +49,20 @@ def main():
         tiny = statistics.median(
             wall([binary, "run", args.scenario, "--out", os.path.join(work, "tiny"), "--quiet",
                   "--set", "run.duration_s=0.1", "--set", "run.threads=1"]) for _ in range(5))
+        # The machine's own ceiling: the same CPU-bound process, alone and `jobs` at once.
+        burn = [sys.executable, "-c", "s = 0\nfor i in range(20_000_000): s += i"]
+        def burn_wall(n):
+            start = time.perf_counter()
+            procs = [subprocess.Popen(burn) for _ in range(n)]
+            for p in procs:
+                p.wait()
+            return time.perf_counter() - start
+        alone = statistics.median(burn_wall(1) for _ in range(3))
+        together = statistics.median(burn_wall(args.jobs) for _ in range(3))
         print(f"Machine: {platform.machine()}, {os.cpu_count()} cores; {platform.platform()}\n")
+        print(f"The machine's own ceiling: {args.jobs} CPU-bound processes at once do "
+              f"{args.jobs * alone / together:.2f}x the work of one in the same time "
+              f"({alone:.2f} s alone, {together:.2f} s for {args.jobs}).\n")
         print(f"Start-up: `uavcosim keys` (load {libraries} shared libraries, do nothing) {keys * 1000:.0f} ms; "
               f"a run of 0.1 simulated s of {os.path.relpath(args.scenario, ROOT)} {tiny * 1000:.0f} ms.\n")
         print(f"| run length [simulated s] | runs | one by one (`--jobs 1`) [s] | `--jobs {args.jobs}` [s] | "
