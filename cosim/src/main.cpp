@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario_path, "Scenario file (TOML)")->required();
   run->add_option("--out", out_dir, "Output folder (created; earlier outputs in it are replaced)")->required();
   run->add_option("--set", overrides, "Override a scenario key: section.key=value (repeatable)");
-  run->add_option("--mode", mode, "Shorthand for --set control.mode=MODE")->check(CLI::IsMember({"qos", "flocking", "static"}));
+  run->add_option("--mode", mode, "Shorthand for --set control.mode=MODE")->check(CLI::IsMember({"qos", "flocking", "static", "kmeans"}));
   run->add_flag("--quiet", quiet, "No progress line and no summary table");
 
   CLI::App* budget = app.add_subcommand("linkbudget", "Best rate and per-class reach of a scenario's targets");

@@ -261,7 +261,7 @@ const std::vector<Binding>& bindings() {
     b.push_back(real("qos", "regular_target_mbps", "Mbps", "Target of regular users without a qos.target_mbps vType param (or target_mbps in a users file), > 0.",
                      [](Scenario& s) -> double& { return s.qos.regular_target_mbps; }));
     // [control]
-    b.push_back(choice("control", "mode", "\"qos\" (the paper), \"flocking\" (Olfati-Saber toward the users' centroid, no QoS term, no channel switching) or \"static\".",
+    b.push_back(choice("control", "mode", "\"qos\" (the paper), \"flocking\" (Olfati-Saber toward the users' centroid, no QoS term, no channel switching), \"static\", or \"kmeans\" (the centralised reference: capacity-aware clusters of all users, re-planned every replan_interval_s, docs/model.md).",
                        [](Scenario& s) -> uav::ControlMode& { return s.swarm.control.mode; },
                        [](const std::string& t) { return uav::parse_control_mode(t); },
                        [](uav::ControlMode m) { return uav::to_string(m); }));
@@ -328,6 +328,9 @@ const std::vector<Binding>& bindings() {
                      [](Scenario& s) -> double& { return s.swarm.control.seek_speed_mps; }));
     b.push_back(real("control", "seek_gain_per_s", "1/s", "How fast a seeking UAV takes up its seek velocity, (0, 100].",
                      [](Scenario& s) -> double& { return s.swarm.control.seek_gain_per_s; }));
+    b.push_back(real("control", "replan_interval_s", "s",
+                     "kmeans mode: time between re-plans of the clusters, the UAVs' targets and channels (a failure re-plans at once), (0, 1e6].",
+                     [](Scenario& s) -> double& { return s.swarm.control.replan_interval_s; }));
     b.push_back(real("control", "switch_interval_s", "s", "τ of Algorithm 1: the window of each premium user's mean rate (per_user), or the time without improvement before a switch (per_uav), (0, 1e6].",
                      [](Scenario& s) -> double& { return s.swarm.channel_switching.switch_interval_s; }));
     b.push_back(choice("control", "switch_clock",

@@ -16,7 +16,9 @@ ControlMode parse_control_mode(std::string_view text) {
   if (text == "qos") return ControlMode::qos;
   if (text == "flocking") return ControlMode::flocking;
   if (text == "static") return ControlMode::static_;
-  throw std::invalid_argument("control.mode = \"" + std::string(text) + "\": must be \"qos\", \"flocking\" or \"static\"");
+  if (text == "kmeans") return ControlMode::kmeans;
+  throw std::invalid_argument("control.mode = \"" + std::string(text) +
+                              "\": must be \"qos\", \"flocking\", \"static\" or \"kmeans\"");
 }
 
 const char* to_string(ControlMode mode) {
@@ -24,6 +26,7 @@ const char* to_string(ControlMode mode) {
     case ControlMode::qos: return "qos";
     case ControlMode::flocking: return "flocking";
     case ControlMode::static_: return "static";
+    case ControlMode::kmeans: return "kmeans";
   }
   return "?";
 }
@@ -113,6 +116,7 @@ void ControlParams::validate() const {
   check_range("control.lattice_range_m", lattice_range_m, 0.0, 1e5);
   check_range("control.seek_speed_mps", seek_speed_mps, 0.0, 200.0);
   check_range("control.seek_gain_per_s", seek_gain_per_s, 0.0, 100.0, true);
+  check_range("control.replan_interval_s", replan_interval_s, 0.0, 1e6, true);
 }
 
 double sigma_norm(const Eigen::Vector2d& z, double epsilon) {
@@ -356,6 +360,25 @@ void flocking_navigation(const ControlInputs& in, const ControlParams& control, 
   }
 }
 
+// The kmeans reference's flight: toward the planned target at the speed from which the UAV can still
+// brake (sqrt(a·d), a margin of 2 on the stopping distance v²/2a), slowing linearly (1/s) within the
+// last few metres; the integrator's limits apply as in every mode.
+void kmeans_navigation(const ControlInputs& in, ControlTerms& out) {
+  const SwarmState& s = in.state;
+  const double v_max = in.dynamics.max_speed_mps, a_max = in.dynamics.max_accel_mps2;
+  constexpr double gain_per_s = 2.0;
+  for (int i = 0; i < s.size(); ++i) {
+    if (!s.alive[static_cast<std::size_t>(i)]) continue;
+    Eigen::Vector2d desired_mps = Eigen::Vector2d::Zero();
+    if (in.targets_m != nullptr) {
+      const Eigen::Vector2d z = in.targets_m->col(i) - s.positions_m.col(i);
+      const double d = z.norm();
+      if (d > 1e-9) desired_mps = z / d * std::min({v_max, std::sqrt(a_max * d), d * 1.0});
+    }
+    out.incentive.col(i) = gain_per_s * (desired_mps - s.velocities_mps.col(i));
+  }
+}
+
 }  // namespace
 
 void compute_controls(const ControlInputs& in, const FleetParams& fleet, const ControlParams& control,
@@ -372,6 +395,9 @@ void compute_controls(const ControlInputs& in, const FleetParams& fleet, const C
     case ControlMode::flocking:
       lattice_and_consensus(in, fleet, control, /*with_over_capacity=*/false, out);
       flocking_navigation(in, control, out);
+      break;
+    case ControlMode::kmeans:
+      kmeans_navigation(in, out);
       break;
     case ControlMode::qos:
       lattice_and_consensus(in, fleet, control, /*with_over_capacity=*/true, out);

@@ -107,6 +107,7 @@ void Swarm::evaluate(const Users& users, double now_s, double users_time_s) {
   // computed from (outputs recorded between the two calls agree with themselves).
   if (params_.control.mode == ControlMode::qos)
     last_switches_ = switcher_.decide(now_s, users, association_, qos_, params_.radio.channels, state_);
+  if (params_.control.mode == ControlMode::kmeans) replan_if_due(users, now_s);
   last_times_.channel_switching_s = seconds_since(start);
 
   // The crowd's velocity (γ reference of flocking) from the centroid's motion between crowd updates.
@@ -124,8 +125,9 @@ void Swarm::advance(double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw std::invalid_argument("Swarm::advance: dt_s must be > 0");
   auto start = Clock::now();
   // Every input from the state frozen at the last evaluate(); integration only after all are known.
-  compute_controls({*users_, state_, association_, qos_, crowd_velocity_mps_}, params_.fleet, params_.control, terms_,
-                   params_.threads);
+  compute_controls({*users_, state_, association_, qos_, crowd_velocity_mps_,
+                    placement_ ? &placement_->targets_m : nullptr, params_.dynamics},
+                   params_.fleet, params_.control, terms_, params_.threads);
   last_times_.control_s = seconds_since(start);
 
   apply_switches(last_switches_, state_);
@@ -135,6 +137,23 @@ void Swarm::advance(double dt_s) {
   last_times_.integrate_s = seconds_since(start);
   total_times_ += last_times_;
   users_ = nullptr;
+}
+
+// The kmeans reference re-plans every replan_interval_s, and at once when UAVs have failed since the
+// last plan (an operator reacts to a lost UAV); the new channels are switches like Algorithm 1's.
+void Swarm::replan_if_due(const Users& users, double now_s) {
+  if (users.size() == 0) return;
+  const int alive = state_.alive_count();
+  // 1e-9 s: times are sums of steps in floating point.
+  if (placement_ && now_s < next_replan_s_ - 1e-9 && alive == placement_alive_) return;
+  placement_ = plan_kmeans(users, state_, params_.fleet, params_.radio.channels);
+  next_replan_s_ = now_s + params_.control.replan_interval_s;
+  placement_alive_ = alive;
+  for (int i = 0; i < state_.size(); ++i) {
+    const int to = placement_->channels[static_cast<std::size_t>(i)];
+    if (to != state_.channels[static_cast<std::size_t>(i)])
+      last_switches_.push_back({i, state_.channels[static_cast<std::size_t>(i)], to, now_s});
+  }
 }
 
 void Swarm::fail(const std::vector<int>& uav_ids) {

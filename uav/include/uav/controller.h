@@ -34,8 +34,11 @@
 ///   seek_speed_mps                   a UAV that serves nobody flies toward the nearest unserved user it
 ///                                    could serve: h_i = k_seek·(v_des − p_i), |v_des| ≤ seek speed
 /// `flocking` mode: f (no over-capacity) + g + γ-navigation to the users' centroid. `static`: u = 0.
+/// `kmeans` mode (the centralised reference of placement.h): each UAV flies to its planned target,
+/// u_i = k·(v_des − p_i) with v_des toward the target at min(v_max, sqrt(a_max·d), d/1 s); no f, g, h.
 
 #include "uav/association.h"
+#include "uav/dynamics.h"
 #include "uav/rates.h"
 #include "uav/state.h"
 #include "uav/types.h"
@@ -47,8 +50,8 @@
 namespace uav {
 
 /// How the swarm moves.
-enum class ControlMode { qos, flocking, static_ };
-/// Parses "qos" | "flocking" | "static"; throws std::invalid_argument otherwise.
+enum class ControlMode { qos, flocking, static_, kmeans };
+/// Parses "qos" | "flocking" | "static" | "kmeans"; throws std::invalid_argument otherwise.
 ControlMode parse_control_mode(std::string_view text);
 const char* to_string(ControlMode mode);
 
@@ -90,7 +93,8 @@ const char* to_string(RepulsionSet set);
 /// Controller parameters. Defaults: Table 1 and the paper's printed equations (Reading::paper).
 /// Every field: unit, valid range.
 struct ControlParams {
-  ControlMode mode = ControlMode::qos;  ///< qos (the paper) | flocking (its baseline) | static.
+  ControlMode mode = ControlMode::qos;  ///< qos (the paper) | flocking (its baseline) | static | kmeans
+                                        ///< (the centralised reference, placement.h).
   Reading reading = Reading::paper;     ///< The preset the fields below started from (recorded; see
                                         ///< apply_reading in swarm.h). Changing it alone changes nothing.
   double epsilon = 0.1;            ///< ε of the σ-norm [1/m], (0, 1].
@@ -116,6 +120,8 @@ struct ControlParams {
   double seek_speed_mps = 0.0;    ///< Speed at which an idle UAV seeks unserved users [m/s], [0, 200];
                                   ///< 0 = off (the paper has no term for users out of range).
   double seek_gain_per_s = 1.0;   ///< k_seek, how fast an idle UAV takes up its seek velocity [1/s], (0, 100].
+  double replan_interval_s = 10.0;  ///< kmeans mode: time between re-plans [s], (0, 1e6]; a failure
+                                    ///< re-plans at once.
 
   /// Throws std::invalid_argument naming the field ("control.<field>").
   void validate() const;
@@ -149,6 +155,8 @@ struct ControlInputs {
   const Association& association;
   const UserQos& qos;
   Eigen::Vector2d crowd_velocity_mps = Eigen::Vector2d::Zero();  ///< γ reference velocity (flocking).
+  const Eigen::Matrix2Xd* targets_m = nullptr;  ///< kmeans: 2 x m planned targets [m]; null: hold still.
+  DynamicsParams dynamics{};                    ///< kmeans: the limits its flight plans with.
 };
 
 /// The three terms per UAV, kept apart for tests and diagnostics (2 x m each, [m/s²]).

@@ -4,7 +4,8 @@
 ///
 /// One swarm step at time t, every stage timed:
 ///   evaluate(users, t):  associate → rates → channel switching      (QoS of the state at t; switches
-///                                                                    are decided, not yet applied)
+///                                                                    are decided, not yet applied;
+///                                                                    kmeans mode re-plans here, when due)
 ///   advance(dt):         control (from the frozen state at t) → apply switches → integrate to t + dt
 /// Callers that record outputs do so between the two, so recorded rates belong to recorded positions.
 
@@ -14,6 +15,7 @@
 #include "uav/dynamics.h"
 #include "uav/failures.h"
 #include "uav/metrics.h"
+#include "uav/placement.h"
 #include "uav/radio.h"
 #include "uav/rates.h"
 #include "uav/state.h"
@@ -89,10 +91,14 @@ class Swarm {
   [[nodiscard]] const std::vector<ChannelSwitch>& last_switches() const { return last_switches_; }
   [[nodiscard]] long blocked_switches() const { return switcher_.blocked(); }
   [[nodiscard]] const ChannelSwitcher& channel_switcher() const { return switcher_; }
+  /// kmeans mode: the plan in force (null before the first one).
+  [[nodiscard]] const Placement* placement() const { return placement_ ? &*placement_ : nullptr; }
   [[nodiscard]] const StageTimes& last_times() const { return last_times_; }
   [[nodiscard]] const StageTimes& total_times() const { return total_times_; }
 
  private:
+  void replan_if_due(const Users& users, double now_s);
+
   SwarmParams params_;
   SwarmState state_;
   ReceivedPowerTable power_;
@@ -105,6 +111,9 @@ class Swarm {
   std::optional<Eigen::Vector2d> last_centroid_m_;
   double last_centroid_time_s_ = 0.0;  // users_time_s of last_centroid_m_
   Eigen::Vector2d crowd_velocity_mps_ = Eigen::Vector2d::Zero();
+  std::optional<Placement> placement_;  // kmeans mode
+  double next_replan_s_ = 0.0;
+  int placement_alive_ = -1;            // alive UAVs when placement_ was made
   StageTimes last_times_;
   StageTimes total_times_;
 };
