@@ -336,11 +336,17 @@ TEST(Sweep, TheEmittedGnuParallelJobsGiveTheSameSweepCsv) {
 }
 
 TEST(SweepFiles, EveryShippedSweepPlansAndEachOfItsPointsLoads) {
-  const std::map<std::string, std::size_t> expected_runs = {{"fig5.sweep.toml", 60},
-                                                            {"fig5-walking.sweep.toml", 60},
+  const std::map<std::string, std::size_t> expected_runs = {{"fig5.sweep.toml", 120},
+                                                            {"fig5-walking.sweep.toml", 120},
                                                             {"rectangle-speed.sweep.toml", 60},
                                                             {"mobility.sweep.toml", 150},
-                                                            {"reading-channels.sweep.toml", 50}};
+                                                            {"reading-channels.sweep.toml", 50},
+                                                            {"speed.sweep.toml", 125},
+                                                            {"size.sweep.toml", 125},
+                                                            {"share.sweep.toml", 75},
+                                                            {"turn.sweep.toml", 25},
+                                                            {"split.sweep.toml", 25},
+                                                            {"city.sweep.toml", 25}};
   std::size_t found = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(testing::source_dir() / "routes")) {
     const std::string name = entry.path().filename().string();
