@@ -16,6 +16,7 @@
 #include <map>
 #include <spawn.h>
 #include <sstream>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -173,8 +174,35 @@ int run_planned(const SweepPlan& plan, const std::filesystem::path& sweep_dir, c
   return finish_run(sweep_dir, run_id, status);
 }
 
+namespace {
+
+// An exclusive lock on DIR/.lock for as long as a sweep runs there: two sweeps in one folder would run
+// the same runs at once. Released by the kernel when the process ends, however it ends.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& dir) {
+    const std::string file = (dir / ".lock").string();
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw SweepError("cannot open " + file + ": " + std::strerror(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw SweepError(dir.string() + ": another uavcosim sweep is running in this folder; wait for it, or stop it "
+                       "(its runs resume when you rerun)");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace
+
 SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& sweep_dir,
                            const std::filesystem::path& binary, const SweepOptions& options) {
+  const FolderLock lock(sweep_dir);
   SweepOutcome outcome;
   outcome.planned = plan.runs.size();
   std::vector<const PlannedRun*> pending;
@@ -206,7 +234,8 @@ SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& s
     std::fflush(stderr);
   };
   bool forwarded = false;
-  while (next < total || !running.empty()) {
+  // Until every run has been started and has ended, or, once interrupted, until the running ones have ended.
+  while ((!outcome.interrupted && next < total) || !running.empty()) {
     if (g_stop_signal != 0) {
       outcome.interrupted = true;
       if (!forwarded) {

@@ -265,6 +265,29 @@ TEST(Sweep, KilledWithSigkillMidwayAndResumedGivesAByteIdenticalSweepCsv) {
   EXPECT_EQ(read_text(out / "plan.csv"), read_text(reference / "plan.csv"));
 }
 
+TEST(Sweep, ASecondSweepInTheSameFolderIsRefusedAndSigtermStopsTheFirstResumably) {
+  const auto reference = fresh_dir("term-reference");
+  ASSERT_EQ(run_uavcosim("sweep " + quoted(kSweep) + " --out " + quoted(reference) + " --quiet").exit_code, 0);
+  const auto out = fresh_dir("term");
+  const pid_t sweep = spawn_group({"sweep", kSweep.string(), "--out", out.string(), "--jobs", "1"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (complete_runs(out) < 2 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto second = run_uavcosim("sweep " + quoted(kSweep) + " --out " + quoted(out));
+  EXPECT_EQ(second.exit_code, 1);
+  EXPECT_NE(second.output.find("another uavcosim sweep is running in this folder"), std::string::npos) << second.output;
+  // SIGTERM to the sweep alone (not its group): it passes it on to its run and stops.
+  ASSERT_EQ(::kill(sweep, SIGTERM), 0);
+  int status = 0;
+  ::waitpid(sweep, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_LT(complete_runs(out), 8U) << "the sweep ended before SIGTERM: make its runs longer";
+  const auto resumed = run_uavcosim("sweep " + quoted(kSweep) + " --out " + quoted(out));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(read_text(out / "sweep.csv"), read_text(reference / "sweep.csv"));
+}
+
 TEST(Sweep, AFailingPointIsReportedWhileTheOthersComplete) {
   // The bad point: a speed SUMO refuses when it loads the route file.
   const auto file = sweep_file("failing", "[set]\n\"run.duration_s\" = 5.0\n[axes]\n"

@@ -46,7 +46,8 @@ struct SweepOutcome {
 };
 
 /// Runs every unfinished run of `plan` in `sweep_dir`, `options.jobs` at a time. SIGINT/SIGTERM stop
-/// launching, are passed to the running children, and return once they have exited.
+/// launching, are passed to the running children, and return once they have exited. Holds an exclusive
+/// lock on `sweep_dir/.lock` meanwhile: a second sweep in the same folder is a SweepError.
 SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& sweep_dir,
                            const std::filesystem::path& binary, const SweepOptions& options);
 
