@@ -78,7 +78,8 @@ struct WindowStats {
 
 // Time to recover after a failure event, per class: the satisfied fraction at the last recorded step
 // before the event is the level to get back to; once it has dropped below that level, the first step at
-// or above it again ends the recovery. No drop: 0 s. Never back: null. No users before: null.
+// or above it again ends the recovery. No drop: 0 s. Never back: null. No users before, or none of them
+// satisfied (nothing to recover: a level of 0 cannot drop): null.
 struct RecoveryTracker {
   struct ClassState {
     std::optional<double> before;
@@ -92,7 +93,8 @@ struct RecoveryTracker {
   RecoveryTracker(double time_s, const uav::QosMetrics& last_qos, bool recorded_before) : event_time_s(time_s) {
     const std::array<const uav::ClassMetrics*, 2> metrics{&last_qos.premium, &last_qos.regular};
     for (std::size_t c = 0; c < 2; ++c)
-      if (recorded_before && metrics[c]->users > 0) classes[c].before = metrics[c]->satisfied_frac;
+      if (recorded_before && metrics[c]->users > 0 && metrics[c]->satisfied_frac > 0.0)
+        classes[c].before = metrics[c]->satisfied_frac;
   }
   // 1e-9: satisfied fractions are ratios of counts, equal levels compare equal.
   void add(double time_s, const uav::QosMetrics& qos) {

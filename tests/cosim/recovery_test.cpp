@@ -22,6 +22,7 @@ std::optional<double> recovery_from_rows(const std::vector<std::vector<std::stri
   std::size_t first_after = 1;
   while (first_after < rows.size() && std::stod(rows[first_after][0]) < failure_time_s - 1e-9) ++first_after;
   before = std::stod(rows[first_after - 1][column]);
+  if (before == 0.0) return std::nullopt;  // nothing to recover
   bool dropped = false;
   for (std::size_t r = first_after; r < rows.size(); ++r) {
     const double v = std::stod(rows[r][column]);
@@ -49,7 +50,11 @@ TEST(Recovery, SummaryRecoveryTimesFollowFromTheRecordedTimeseries) {
     ASSERT_EQ(rows[0][column], std::string("satisfied_frac_") + cls);
     double before = 0.0;
     const std::optional<double> expected = recovery_from_rows(rows, column, failure_time_s, before);
-    EXPECT_NEAR(event[cls]["before_satisfied_frac"].get<double>(), before, 1e-6) << cls;
+    if (before == 0.0) {
+      EXPECT_TRUE(event[cls]["before_satisfied_frac"].is_null()) << cls;
+    } else {
+      EXPECT_NEAR(event[cls]["before_satisfied_frac"].get<double>(), before, 1e-6) << cls;
+    }
     ASSERT_EQ(event[cls]["recovery_s"].is_null(), !expected.has_value()) << cls;
     if (expected) {
       EXPECT_NEAR(event[cls]["recovery_s"].get<double>(), *expected, 1e-6) << cls;
