@@ -15,6 +15,9 @@ target_include_directories(cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim
   PUBLIC uav nlohmann_json::nlohmann_json
   PRIVATE uavcosim_warnings SUMO::libsumocpp tomlplusplus::tomlplusplus fmt::fmt pugixml::pugixml ZLIB::ZLIB)
+# `uavcosim plot` runs the figures' Python script from the source tree (UAVCOSIM_PLOT_SCRIPT overrides it).
+target_compile_definitions(cosim PRIVATE
+  UAVCOSIM_PLOT_SCRIPT_DEFAULT="${PROJECT_SOURCE_DIR}/cosim/plot/uavcosim_plot.py")
 
 add_executable(uavcosim ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 target_link_libraries(uavcosim PRIVATE cosim CLI11::CLI11 fmt::fmt uavcosim_warnings)

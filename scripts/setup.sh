@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   sumo sumo-tools
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpugixml-dev zlib1g-dev
-  python3 python3-matplotlib parallel
+  python3 python3-matplotlib ffmpeg parallel
   slurm-wlm munge
 )
 

@@ -1,8 +1,10 @@
 // uavcosim: the command line. `run` co-simulates a scenario; `linkbudget` reports what its targets
 // need of the radio; `keys` prints every scenario key with unit and default; `sweep`, `collect` and
-// `task` plan, run and aggregate many runs (sweep_commands.h).
+// `task` plan, run and aggregate many runs (sweep_commands.h); `plot` draws the figures of a run's or
+// a sweep's outputs (plot_command.h).
 
 #include "cosim/cosim.h"
+#include "cosim/plot_command.h"
 #include "cosim/scenario.h"
 #include "cosim/sweep_commands.h"
 
@@ -149,6 +151,17 @@ int main(int argc, char** argv) {
   task->add_option("dir", sweep_dir, "Sweep folder")->required();
   task->add_option("id", run_id, "Run id (plan.csv)")->required();
 
+  cosim::PlotCommand plot_args;
+  CLI::App* plot = app.add_subcommand("plot", "Figures of a run's or a sweep's outputs into DIR/figures/ (PNG, SVG)");
+  plot->add_option("dir", plot_args.dir, "A run's folder or a sweep's folder")->required();
+  plot->add_flag("--animate", plot_args.animate, "Run: also the map over time (map.mp4, or map.gif without ffmpeg)");
+  plot->add_option("--times", plot_args.times_s, "Run: the map's panels [s], e.g. 0,150,300 (default first, middle, last)")
+      ->delimiter(',');
+  plot->add_option("--x", plot_args.x_key, "Sweep: the axis along x (default the first numeric axis)");
+  plot->add_option("--by", plot_args.by_key, "Sweep: one line per value of this axis (default the next axis; none)");
+  plot->add_option("--window", plot_args.window, "Sweep: converged (default) or whole-run columns")
+      ->check(CLI::IsMember({"converged", "whole"}));
+
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -167,6 +180,7 @@ int main(int argc, char** argv) {
     if (*sweep) return cosim::sweep_command(sweep_args);
     if (*collect) return cosim::collect_command(sweep_dir);
     if (*task) return cosim::task_command(sweep_dir, run_id);
+    if (*plot) return cosim::plot_command(plot_args);
     if (!mode.empty()) overrides.push_back("control.mode=" + mode);
     const cosim::Scenario scenario = cosim::load_scenario(scenario_path, overrides);
     if (*budget) {
