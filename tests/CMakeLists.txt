@@ -8,7 +8,9 @@ if(UAVCOSIM_BUILD_COSIM)
   file(GLOB cosim_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cosim/*_test.cpp)
   if(cosim_test_sources)
     add_executable(cosim_tests ${cosim_test_sources})
-    target_link_libraries(cosim_tests PRIVATE cosim GTest::gtest_main uavcosim_warnings)
+    # zlib: the plot tests decode the PNG figures to check that they are not blank.
+    find_package(ZLIB REQUIRED)
+    target_link_libraries(cosim_tests PRIVATE cosim GTest::gtest_main uavcosim_warnings ZLIB::ZLIB)
     target_compile_definitions(cosim_tests PRIVATE
       UAVCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       UAVCOSIM_BINARY="$<TARGET_FILE:uavcosim>")
