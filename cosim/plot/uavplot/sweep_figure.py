@@ -158,9 +158,24 @@ def _draw(sweep, rows, x_key, by_key, window, title_extra):
     return fig, left_out
 
 
+def _join_axes(sweep, joined):
+    """`--by a+b`: one line per combination of the axes a and b (e.g. the controller of a group that sets
+    control.mode and control.reading together), as an axis `a+b` whose values read "va / vb"."""
+    parts = joined.split("+")
+    missing = [k for k in parts if k not in sweep.axis_keys]
+    if missing:
+        raise PlotError(f"--by {joined}: {', '.join(missing)} not an axis of this sweep (its axes: "
+                        f"{', '.join(sweep.axis_keys)})")
+    for r in sweep.rows:
+        r[joined] = " / ".join(r[k] for k in parts)
+    sweep.axis_keys = [k for k in sweep.axis_keys if k not in parts] + [joined]
+
+
 def plot_sweep(sweep, figures_dir, x_key=None, by_key=None, window="converged"):
     """sweep.png/svg, or one sweep-<combination>.png/svg per combination of the further axes. Returns
     the paths written, the axes chosen (x, by, further) and one line per point left out."""
+    if by_key and "+" in by_key:
+        _join_axes(sweep, by_key)
     x_key, by_key, further = choose_axes(sweep, x_key, by_key)
     combinations = list(dict.fromkeys(tuple(r[k] for k in further) for r in sweep.rows))
     if len(combinations) > MAX_FIGURES:
