@@ -1,4 +1,5 @@
-# The SUMO co-simulation: libsumo coupling, scenario loading, recorders, the CLI.
+# The SUMO co-simulation: libsumo coupling (and libtraci to a sumo-gui for --gui), scenario loading, recorders, the CLI.
+# src/sumo_coupling.inc is the SUMO side, compiled by libsumo_source.cpp and libtraci_source.cpp (not by itself).
 find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -14,7 +15,7 @@ add_library(cosim STATIC ${cosim_sources})
 target_include_directories(cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cosim
   PUBLIC uav nlohmann_json::nlohmann_json
-  PRIVATE uavcosim_warnings SUMO::libsumocpp tomlplusplus::tomlplusplus fmt::fmt pugixml::pugixml ZLIB::ZLIB)
+  PRIVATE uavcosim_warnings SUMO::libsumocpp SUMO::libtracicpp tomlplusplus::tomlplusplus fmt::fmt pugixml::pugixml ZLIB::ZLIB)
 
 add_executable(uavcosim ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 target_link_libraries(uavcosim PRIVATE cosim CLI11::CLI11 fmt::fmt uavcosim_warnings)

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  sumo sumo-tools
+  sumo sumo-tools xvfb xauth
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpugixml-dev zlib1g-dev
   python3 python3-matplotlib parallel
   slurm-wlm munge

@@ -134,10 +134,16 @@ json target_json(const uav::TargetReach& t) {
 
 }  // namespace
 
-std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir) {
+std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir,
+                                                 const std::optional<GuiOptions>& gui) {
+  auto open_sumo = [&](const SumoLaunch& launch) { return gui ? open_sumo_gui(launch, *gui) : open_libsumo(launch); };
+  if (gui && scenario.users.kind == UserSource::Kind::static_file)
+    throw std::invalid_argument("--gui shows the run in sumo-gui, but this scenario's users are fixed ([users] source = \"static\", " +
+                                scenario.users.file.string() + "): no SUMO runs to show them. Run it without --gui");
+  if (gui) check_sumo_gui(*gui);  // before anything is written
   switch (scenario.users.kind) {
     case UserSource::Kind::sumo: {
-      if (scenario.crowd.empty()) return open_libsumo(scenario.sumo);
+      if (scenario.crowd.empty()) return open_sumo(scenario.sumo);
       std::error_code ec;
       std::filesystem::create_directories(out_dir, ec);
       if (ec) throw std::runtime_error("cannot create output folder " + out_dir.string() + ": " + ec.message());
@@ -146,7 +152,7 @@ std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const
       // SUMO's command line wins over the .sumocfg: the new lists replace the configuration's.
       const std::vector<std::string> args = prepare_crowd_files(scenario.sumo.config, scenario.crowd, scenario.crowd_changes, out_dir);
       launch.extra_args.insert(launch.extra_args.end(), args.begin(), args.end());
-      return open_libsumo(launch);
+      return open_sumo(launch);
     }
     case UserSource::Kind::static_file:
       return std::make_unique<StaticPersonSource>(read_static_users(scenario.users.file), scenario.sumo.step_length_s);
@@ -206,19 +212,47 @@ class Channel {
   bool closed_ = false;
 };
 
+// The newest SwarmView, from the swarm thread to the SUMO thread (which alone may call SUMO). One slot:
+// a view not yet taken is replaced by the next. Buffers are swapped, never copied.
+class ViewMailbox {
+ public:
+  // Leaves `view` holding an old buffer, to fill again.
+  void publish(SwarmView& view) {
+    std::lock_guard lock(mutex_);
+    std::swap(slot_, view);
+    fresh_ = true;
+  }
+  // Whether a view came since the last take; if so, `view` is it.
+  bool take(SwarmView& view) {
+    std::lock_guard lock(mutex_);
+    if (!fresh_) return false;
+    std::swap(slot_, view);
+    fresh_ = false;
+    return true;
+  }
+
+ private:
+  std::mutex mutex_;
+  SwarmView slot_;
+  bool fresh_ = false;
+};
+
 // Everything the swarm thread owns: the swarm, the failure schedule, the recorder's rows and the
 // run's accumulators. It sees the crowd only through frames.
 class SwarmSide {
  public:
+  // `views`: where to publish a SwarmView after each recorded step (a live view), or nullptr.
   SwarmSide(const Scenario& scenario, double begin_s, long users_every, RunRecorder& recorder,
-            const ProgressCallback& progress)
+            const ProgressCallback& progress, ViewMailbox* views, bool premium_links)
       : scenario_(scenario),
         begin_s_(begin_s),
         users_every_(users_every),
         recorder_(recorder),
         progress_(progress),
         swarm_(scenario.swarm, scenario.initial_state()),
-        failures_(scenario.failures, scenario.uav_count, scenario.sumo.seed) {}
+        failures_(scenario.failures, scenario.uav_count, scenario.sumo.seed),
+        views_(views),
+        premium_links_(premium_links) {}
 
   void process(const CrowdFrame& frame) {
     const uav::Users& users = frame.users;
@@ -240,7 +274,10 @@ class SwarmSide {
       if (!checked_reach_ && users.size() > 0) warn_if_out_of_reach(users, now_s);
       for (const uav::ChannelSwitch& cs : swarm_.last_switches())
         switches_.push_back({{"time_s", cs.time_s}, {"uav_id", cs.uav}, {"from", cs.from_channel}, {"to", cs.to_channel}});
-      if (sub == 0) record(frame);
+      if (sub == 0) {
+        record(frame);
+        if (views_ != nullptr) publish_view(frame);
+      }
       swarm_.advance(substep_s);
     }
     if (progress_)
@@ -305,6 +342,32 @@ class SwarmSide {
     record_s_ += seconds_since(start);
   }
 
+  // A copy of what a live view draws of time t: the UAVs as recorded, and the served premium users.
+  void publish_view(const CrowdFrame& frame) {
+    const uav::SwarmState& state = swarm_.state();
+    const double range_m = scenario_.swarm.fleet.comm_range_m;
+    const double altitude_m = scenario_.swarm.fleet.altitude_m;
+    view_.time_s = frame.time_s;
+    view_.coverage_radius_m = range_m > altitude_m ? std::sqrt(range_m * range_m - altitude_m * altitude_m) : 0.0;
+    view_.uav_positions_m = state.positions_m;
+    view_.channels = state.channels;
+    view_.alive = state.alive;
+    view_.link_uavs.clear();
+    link_users_.clear();
+    if (premium_links_) {
+      const std::vector<int>& serving = swarm_.association().serving_uav;
+      for (std::size_t i = 0; i < serving.size(); ++i) {
+        if (frame.users.classes[i] != uav::UserClass::premium || serving[i] < 0) continue;
+        view_.link_uavs.push_back(serving[i]);
+        link_users_.push_back(static_cast<Eigen::Index>(i));
+      }
+    }
+    view_.link_users_m.resize(2, static_cast<Eigen::Index>(link_users_.size()));
+    for (std::size_t k = 0; k < link_users_.size(); ++k)
+      view_.link_users_m.col(static_cast<Eigen::Index>(k)) = frame.users.positions_m.col(link_users_[k]);
+    views_->publish(view_);
+  }
+
   // The longest recovery over the run's failure events; null when none fired, or when one never recovered
   // (or had no users of the class before it).
   [[nodiscard]] json worst_recovery_s(std::size_t c) const {
@@ -361,6 +424,10 @@ class SwarmSide {
   long peak_users_ = 0;
   std::set<double> targets_seen_;
   double record_s_ = 0.0;
+  ViewMailbox* views_;
+  bool premium_links_;
+  SwarmView view_;                        // the buffer publish_view fills
+  std::vector<Eigen::Index> link_users_;  // its served premium users
 };
 
 }  // namespace
@@ -398,7 +465,12 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     summary["swarm_start_time_s"] = begin_s;
     const long total_steps = std::lround(scenario.run.duration_s / step_s);
     const long users_every = std::lround(scenario.run.record_users_every_s / step_s);
-    SwarmSide swarm_side(scenario, begin_s, users_every, recorder, progress);
+    const ViewRequest view_request = source.view_request();
+    ViewMailbox views;
+    SwarmView shown;  // the view last handed to the source
+    double gui_s = 0.0;
+    SwarmSide swarm_side(scenario, begin_s, users_every, recorder, progress, view_request.swarm ? &views : nullptr,
+                         view_request.premium_links);
 
     // SUMO never reads the swarm, so SUMO's step k+1 (on this thread: libsumo is used from one
     // thread only) runs while the swarm takes step k on a second thread. Frames keep their order,
@@ -421,6 +493,11 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     double sumo_s = 0.0;
     try {
       for (long step = 1; step <= total_steps; ++step) {
+        if (view_request.swarm && views.take(shown)) {
+          const auto drawing = Clock::now();
+          source.show(shown);
+          gui_s += seconds_since(drawing);
+        }
         const auto start = Clock::now();
         source.step();
         try {
@@ -458,8 +535,24 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     const uav::StageTimes& stages = swarm_side.stage_times();
     const double record_s = swarm_side.record_s();
     summary["steps"] = total_steps;
-    summary["end_time_s"] = source.time_s();
+    summary["end_time_s"] = source.time_s();  // before finish_view, which may step SUMO on
     summary["persons_seen"] = crowd.total_seen();
+    if (view_request.swarm) {
+      const auto drawing = Clock::now();
+      (void)views.take(shown);  // else `shown` already is the last view published
+      source.finish_view(shown);
+      gui_s += seconds_since(drawing);
+    }
+    if (const std::optional<ViewRecord> view = source.view_record()) {
+      summary["gui"] = {{"program", view->program},
+                        {"delay_ms", view->delay_ms},
+                        {"links", view->links},
+                        {"screenshot", view->screenshot.empty() ? json(nullptr) : json(view->screenshot)},
+                        {"screenshot_written", view->screenshot_written},
+                        {"screenshot_error", view->screenshot_error.empty() ? json(nullptr) : json(view->screenshot_error)}};
+      if (!view->screenshot_error.empty())
+        fmt::print(stderr, "uavcosim: warning: no screenshot written to {}: {}\n", view->screenshot, view->screenshot_error);
+    }
     summary["wall_time_s"] = {{"total", seconds_since(wall_start)},
                               {"sumo", sumo_s},
                               {"swarm", stages.total_s()},
@@ -470,6 +563,7 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
                                 {"channel_switching", stages.channel_switching_s},
                                 {"control", stages.control_s},
                                 {"integrate", stages.integrate_s}}}};
+    if (view_request.swarm) summary["wall_time_s"]["gui"] = gui_s;
     recorder.complete(summary);
     summary["status"] = "complete";
     return summary;

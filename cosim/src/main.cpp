@@ -1,5 +1,5 @@
-// uavcosim: the command line. `run` co-simulates a scenario; `linkbudget` reports what its targets
-// need of the radio; `keys` prints every scenario key with unit and default; `sweep`, `collect` and
+// uavcosim: the command line. `run` co-simulates a scenario (`--gui`: live in sumo-gui); `linkbudget`
+// reports what its targets need of the radio; `keys` prints every scenario key with unit and default; `sweep`, `collect` and
 // `task` plan, run and aggregate many runs (sweep_commands.h).
 
 #include "cosim/cosim.h"
@@ -124,6 +124,14 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides, "Override a scenario key: section.key=value (repeatable)");
   run->add_option("--mode", mode, "Shorthand for --set control.mode=MODE")->check(CLI::IsMember({"qos", "flocking", "static"}));
   run->add_flag("--quiet", quiet, "No progress line and no summary table");
+  bool gui = false;
+  cosim::GuiOptions gui_options;
+  CLI::Option* gui_flag = run->add_flag("--gui", gui, "Show the run live in sumo-gui (needs an X display: xvfb-run -a without one)");
+  run->add_option("--screenshot", gui_options.screenshot, "With --gui: save the view at the end to FILE (.png), framed on swarm and crowd")
+      ->needs(gui_flag);
+  run->add_option("--gui-delay", gui_options.delay_ms, "With --gui: sumo-gui's --delay, wall ms per simulated second (1000: real time)")
+      ->needs(gui_flag)->check(CLI::NonNegativeNumber);
+  run->add_flag("--gui-links", gui_options.links, "With --gui: a line from each served premium user to its UAV")->needs(gui_flag);
 
   CLI::App* budget = app.add_subcommand("linkbudget", "Best rate and per-class reach of a scenario's targets");
   budget->add_option("scenario", scenario_path, "Scenario file (TOML)")->required();
@@ -175,7 +183,7 @@ int main(int argc, char** argv) {
     }
     const json report = cosim::link_budget_report(scenario);
     warn_infeasible(report);
-    auto source = cosim::open_person_source(scenario, out_dir);
+    auto source = cosim::open_person_source(scenario, out_dir, gui ? std::optional(gui_options) : std::nullopt);
     cosim::ProgressCallback progress;
     if (!quiet && isatty(STDERR_FILENO)) progress = ProgressLine{};
     const json summary = cosim::run_cosimulation(scenario, *source, out_dir, progress);

@@ -47,10 +47,8 @@ struct CommandResult {
   std::string output;  // stdout, and stderr unless asked not to
 };
 
-/// Runs the uavcosim binary with `args` (already shell-quoted where needed); `output` has its stdout and,
-/// unless `stderr_too` is false, its stderr.
-inline CommandResult run_uavcosim(const std::string& args, bool stderr_too = true) {
-  const std::string command = std::string("'") + UAVCOSIM_BINARY + "' " + args + (stderr_too ? " 2>&1" : " 2>/dev/null");
+/// Runs a shell command; `output` has whatever it prints to stdout (redirect stderr into it yourself).
+inline CommandResult run_command(const std::string& command) {
   CommandResult result;
   std::FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -60,6 +58,15 @@ inline CommandResult run_uavcosim(const std::string& args, bool stderr_too = tru
   const int status = ::pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+/// The uavcosim binary, quoted for the shell.
+inline std::string uavcosim_command() { return std::string("'") + UAVCOSIM_BINARY + "'"; }
+
+/// Runs the uavcosim binary with `args` (already shell-quoted where needed); `output` has its stdout and,
+/// unless `stderr_too` is false, its stderr.
+inline CommandResult run_uavcosim(const std::string& args, bool stderr_too = true) {
+  return run_command(uavcosim_command() + " " + args + (stderr_too ? " 2>&1" : " 2>/dev/null"));
 }
 
 inline std::string read_text(const std::filesystem::path& path) {

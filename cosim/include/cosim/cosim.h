@@ -5,10 +5,13 @@
 /// Order of one run (Δ = sumo.step_length_s, h = Δ / run.swarm_substeps):
 ///
 ///     OUT/crowd/ ← the route files crowd keys change (route_overrides.h), for SUMO to load instead
-///     source ← open SUMO (libsumo in this process), or fixed users from a CSV (any PersonSource works)
+///     source ← open SUMO (libsumo in this process; with --gui a sumo-gui process through libtraci, the
+///              same coupling code), or fixed users from a CSV (any PersonSource works)
 ///     swarm  ← Swarm(model, initial placement); failures ← FailureSchedule(events, seed)
 ///     step SUMO alone for run.warmup_s; t0 ← source.time  # the swarm's start
 ///     while source.time − t0 < run.duration_s:
+///         source.show(newest published view)     # --gui only, if one came since: POIs and polygons,
+///                                                #   drawn with SUMO's next frame; never read back
 ///         source.step()                          # SUMO advances to t = t0 + kΔ
 ///         crowd.update(source)                   # read every walking person at t; new ids → dense
 ///                                                #   indices, class/target from their vType, once
@@ -21,17 +24,27 @@
 ///                 record(t)                      # timeseries + uavs every step, users every
 ///                                                #   record_users_every_s: rates of exactly the
 ///                                                #   positions written in the same rows
+///                 publish view(t)                # --gui only: a copy of the UAVs (positions,
+///                                                #   channels, alive) and served premium users
 ///             swarm.advance(h)                   # control from the frozen state → integrate
+///     end_time ← source.time
+///     source.finish_view(view of the last t)     # --gui only: draw it, frame it, --screenshot (steps
+///                                                #   sumo-gui on: its screenshots come after a step)
 ///     recorder.complete(summary)                 # CSVs renamed, summary.json written last (whole-run
 ///                                                #   and converged-window averages, docs/outputs.md)
 ///
 /// Two threads: SUMO never reads the swarm, so the loop body after `crowd.update` (failures, the
-/// swarm's steps, recording) runs on a second thread, on a copy of the crowd (a frame), while SUMO
-/// computes the next step; at most two frames wait. Frames are taken in order, so the outputs are
-/// byte for byte those of the sequential loop above. libsumo is called from the first thread only.
+/// swarm's steps, recording, publishing views) runs on a second thread, on a copy of the crowd (a
+/// frame), while SUMO computes the next step; at most two frames wait. Frames are taken in order, so
+/// the outputs are byte for byte those of the sequential loop above. SUMO (libsumo, libtraci) is called
+/// from the first thread only: a view published by the swarm thread waits in a one-slot mailbox that the
+/// SUMO thread empties before each step, so the UAVs drawn trail the persons drawn by one to three steps;
+/// a view not taken before the next is published is dropped, and so is any the source draws no time for
+/// (sumo-gui draws at most 25 a second of wall time). Views only ever flow from the swarm to SUMO, which
+/// is why a run with --gui writes the same CSVs as one without.
 ///
-/// Wall time is split into SUMO (step + reading persons), swarm (its stages) and recording; the last
-/// two overlap the first.
+/// Wall time is split into SUMO (step + reading persons; with --gui the step waits for sumo-gui's
+/// frame), swarm (its stages), recording and, with --gui, drawing; swarm and recording overlap SUMO.
 
 #include "cosim/crowd.h"
 #include "cosim/person_source.h"
@@ -43,6 +56,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 
 namespace cosim {
 
@@ -62,10 +76,15 @@ using ProgressCallback = std::function<void(const Progress&)>;
 /// With crowd keys (`scenario.crowd`), first writes the files they change to `out_dir`/crowd/ and has
 /// SUMO load those (route_overrides.h); as that is the run's first write to `out_dir`, it removes a
 /// summary.json an earlier run left there. Without crowd keys it writes nothing.
-/// Throws SumoError when SUMO refuses its configuration, StaticUsersError when the users file no longer
-/// reads (load_scenario has checked it once), CrowdOverrideError when the route files changed since the
-/// scenario loaded or cannot be written, std::logic_error when libsumo is already open here.
-[[nodiscard]] std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir);
+/// With `gui`, SUMO is a sumo-gui process that shows the run live (open_sumo_gui): the display and `gui`
+/// are checked before anything is written.
+/// Throws SumoError when SUMO refuses its configuration (or, with `gui`, there is no display or sumo-gui
+/// fails to start), StaticUsersError when the users file no longer reads (load_scenario has checked it
+/// once), CrowdOverrideError when the route files changed since the scenario loaded or cannot be written,
+/// std::invalid_argument for `gui` with fixed users (no SUMO to show them in) or bad `gui` options,
+/// std::logic_error when libsumo is already open here.
+[[nodiscard]] std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir,
+                                                               const std::optional<GuiOptions>& gui = std::nullopt);
 
 /// Runs `scenario` against `source` (from open_person_source, or any PersonSource), writing outputs to `out_dir`.
 /// Returns the summary written to summary.json. On any error, writes a failed summary and rethrows.

@@ -2,12 +2,17 @@
 /// @file person_source.h
 /// The co-simulation's only view of SUMO: an abstract source of walking persons.
 ///
-/// Why an interface: libsumo (in-process) and libtraci (a socket to a running `sumo`/`sumo-gui`) expose
-/// the same API, so the coupling talks to this interface and never to either library. Exactly one
-/// translation unit includes libsumo (`libsumo_source.cpp`); a libtraci source would be one more file.
-/// Fixed users from a CSV file are one more such source without SUMO (`static_source.h`);
+/// Why an interface: libsumo (in-process) and libtraci (a socket to a running `sumo-gui`) expose the same
+/// API, so the co-simulation talks to this interface and never to either library. The SUMO side is one
+/// piece of code, `cosim/src/sumo_coupling.inc`, compiled twice: once by `libsumo_source.cpp` (the only
+/// translation unit that includes libsumo) against namespace `libsumo`, once by `libtraci_source.cpp`
+/// against namespace `libtraci`; each adds only how SUMO is started and stopped.
+/// Fixed users from a CSV file are one more source without SUMO (`static_source.h`);
 /// `open_person_source` (cosim.h) opens the one a scenario names.
 /// libsumo holds one simulation per process: `open_libsumo` refuses a second while one is open.
+/// A source is used from one thread at a time (libsumo and libtraci are not thread safe).
+
+#include "cosim/live_view.h"
 
 #include <Eigen/Core>
 
@@ -66,11 +71,39 @@ class PersonSource {
                                                                   const std::string& key) = 0;
   /// e.g. "SUMO 1.15.0".
   [[nodiscard]] virtual std::string version() const = 0;
+
+  // A live view (open_sumo_gui) draws the swarm; every other source keeps these defaults, which do nothing.
+  /// What the source wants of the swarm side: nothing, unless it is a live view.
+  [[nodiscard]] virtual ViewRequest view_request() const { return {}; }
+  /// Draws `view` (the swarm at a recorded time) over SUMO's persons; it appears with the next step.
+  virtual void show(const SwarmView& /*view*/) {}
+  /// Once, after the last step: draws `view` (the last recorded one) and saves the screenshot asked for.
+  /// May step SUMO further (sumo-gui writes a screenshot after the next step): read time_s() first.
+  /// A screenshot that could not be written is reported by view_record(), not thrown.
+  virtual void finish_view(const SwarmView& /*view*/) {}
+  /// What the live view did (summary.json `gui`); nullopt when the source is no live view.
+  [[nodiscard]] virtual std::optional<ViewRecord> view_record() const { return std::nullopt; }
 };
 
 /// Loads `launch.config` in this process's libsumo. Throws SumoError (with SUMO's message) when SUMO
 /// refuses the configuration, and std::logic_error when a libsumo simulation is already open here.
 /// The simulation closes when the returned object is destroyed.
 std::unique_ptr<PersonSource> open_libsumo(const SumoLaunch& launch);
+
+/// Starts `gui.program` (sumo-gui) on `launch` (the same options open_libsumo gives libsumo, plus
+/// `--start --quit-on-end`, a free `--remote-port`, a view settings file, `--delay`) and attaches to it
+/// through libtraci: a live view that draws the swarm (show). Before that it loads `launch` once in this
+/// process's libsumo, because sumo-gui answers a configuration it refuses with a dialog and waits: so a
+/// refused configuration throws the same SumoError as open_libsumo.
+/// Throws SumoError when there is no X display (DISPLAY unset, its X server silent for 2 s, or sumo-gui
+/// cannot open it: the message says how to get one, `xvfb-run -a`), when sumo-gui cannot be started, exits or does not accept the
+/// connection within `gui.startup_timeout_s`; std::invalid_argument for a bad `gui`; std::logic_error
+/// while another libtraci connection is open here. Later, a sumo-gui that dies or whose window is
+/// closed makes the next call throw SumoError saying so. sumo-gui quits when the object is destroyed.
+std::unique_ptr<PersonSource> open_sumo_gui(const SumoLaunch& launch, const GuiOptions& gui);
+
+/// What open_sumo_gui checks before it starts anything: `gui`'s values (a screenshot needs an existing
+/// folder and an image extension) and the X display. Throws as open_sumo_gui does.
+void check_sumo_gui(const GuiOptions& gui);
 
 }  // namespace cosim
