@@ -1,6 +1,6 @@
 // uavcosim: the command line. `run` co-simulates a scenario (`--gui`: live in sumo-gui); `linkbudget`
-// reports what its targets need of the radio; `keys` prints every scenario key with unit and default; `sweep`, `collect` and
-// `task` plan, run and aggregate many runs (sweep_commands.h).
+// reports what its targets need of the radio; `keys` prints every scenario key with unit and default;
+// `sweep`, `collect` and `task` plan, run and aggregate many runs (sweep_commands.h).
 
 #include "cosim/cosim.h"
 #include "cosim/scenario.h"
