@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/study}
-bin=build/release/cosim/uavcosim
+bin=${UAVCOSIM_BIN:-build/release/cosim/uavcosim}
 [ -x "$bin" ] || scripts/build.sh release
 start=$(date +%s)
 sweeps=(routes/study/turn routes/study/split routes/study/share routes/study/speed routes/study/size
