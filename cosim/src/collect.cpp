@@ -4,6 +4,7 @@
 
 #include "cosim/sweep.h"
 #include "cosim/sweep_runner.h"
+#include "sweep_files.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,8 @@ namespace cosim {
 namespace {
 
 using nlohmann::json;
+using detail::csv_field;
+using detail::write_atomically;
 
 // The regularized incomplete beta function I_x(a, b), by its continued fraction (modified Lentz), on the
 // side of x where it converges fast.
@@ -48,13 +51,6 @@ double incomplete_beta(double a, double b, double x) {
     if (std::abs(delta - 1.0) < 1e-15) break;
   }
   return std::exp(log_front) * f / a;
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::optional<double> class_value(const json& window, const char* cls, const char* key) {
@@ -118,18 +114,6 @@ const std::vector<MetricDef>& metric_defs() {
     return d;
   }();
   return defs;
-}
-
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw SweepError("cannot write " + temporary.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) throw SweepError("cannot write " + file.string() + ": " + ec.message());
 }
 
 }  // namespace

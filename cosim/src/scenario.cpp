@@ -1,6 +1,7 @@
 #include "cosim/scenario.h"
 
 #include "cosim/static_source.h"
+#include "toml_where.h"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -18,15 +19,7 @@ namespace cosim {
 namespace {
 
 using nlohmann::json;
-
-// Where a value came from, for messages: "routes/parade/parade.toml:12:5" or "--set uav.count=3".
-std::string where_of(const std::filesystem::path& file, const toml::node& node) {
-  const auto& src = node.source();
-  std::ostringstream out;
-  out << file.string();
-  if (src.begin.line > 0) out << ':' << src.begin.line << ':' << src.begin.column;
-  return out.str();
-}
+using detail::where_of;
 
 [[noreturn]] void fail_at(const std::string& where, const std::string& section, const std::string& key,
                           const std::string& what) {

@@ -4,6 +4,8 @@
 #include "cosim/sweep.h"
 
 #include "cosim/scenario.h"
+#include "sweep_files.h"
+#include "toml_where.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -20,14 +22,9 @@ namespace cosim {
 namespace {
 
 using nlohmann::json;
-
-std::string where_of(const std::filesystem::path& file, const toml::node& node) {
-  const auto& src = node.source();
-  std::ostringstream out;
-  out << file.string();
-  if (src.begin.line > 0) out << ':' << src.begin.line << ':' << src.begin.column;
-  return out.str();
-}
+using detail::csv_field;
+using detail::where_of;
+using detail::write_atomically;
 
 std::string quote_toml(const std::string& text) {
   std::string out = "\"";
@@ -119,27 +116,6 @@ std::string read_bytes(const std::filesystem::path& file) {
   std::ostringstream content;
   content << in.rdbuf();
   return content.str();
-}
-
-// Writes `text` to `file` through a temporary file and a rename: a reader sees the old file or the new one.
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw SweepError("cannot write " + temporary.string());
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) throw SweepError("cannot rename " + temporary.string() + " to " + file.string() + ": " + ec.message());
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::uint64_t seed_value(const std::string& toml_text, const std::string& key) {
