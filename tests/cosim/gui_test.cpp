@@ -42,16 +42,16 @@ std::string missing_gui_tools() {
   } while (false)
 
 // `command` under its own virtual display; the server number search starts at a number of this process's
-// so that tests running in parallel do not race for the same one. The exit code is the command's own:
-// xvfb-run's may differ (it seldom fails to clean up its temporary folder, exit 5, after a run that
-// killed processes).
+// so that tests running in parallel do not race for the same one. The exit code is the command's own.
+// xvfb-run gets an authority file here (-f): with a temporary folder of its own, it twice failed to
+// remove that folder after the test that kills sumo-gui (exit 5), and then left its Xvfb running.
 CommandResult under_xvfb(const std::string& command) {
   static int scripts = 0;
-  const std::string name = "xvfb-" + std::to_string(++scripts) + ".sh";
-  const fs::path script = write_file(scratch_root(), name, command + " 2>&1\necho \"command exit code: $?\"\n");
+  const std::string name = "xvfb-" + std::to_string(++scripts);
+  const fs::path script = write_file(scratch_root(), name + ".sh", command + " 2>&1\necho \"command exit code: $?\"\n");
   const int first = 200 + static_cast<int>(::getpid() % 700);
-  CommandResult r = run_command("xvfb-run -a -n " + std::to_string(first) + " -s '-screen 0 1280x1024x24' sh '" +
-                                script.string() + "' 2>&1");
+  CommandResult r = run_command("xvfb-run -a -n " + std::to_string(first) + " -f '" + (scratch_root() / (name + ".xauth")).string() +
+                                "' -s '-screen 0 1280x1024x24' sh '" + script.string() + "' 2>&1");
   const std::string marker = "command exit code: ";
   const std::size_t at = r.output.rfind(marker);
   if (at != std::string::npos) {
