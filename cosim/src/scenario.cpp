@@ -531,17 +531,7 @@ json Scenario::resolved() const {
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const std::string name = file.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec))
-    throw ScenarioError(name + ": scenario file not found (or not a regular file)");
-  toml::table root;
-  try {
-    root = toml::parse_file(name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << name << ':' << e.source().begin.line << ':' << e.source().begin.column << ": TOML syntax error: " << e.description();
-    throw ScenarioError(msg.str());
-  }
+  const toml::table root = detail::parse_toml_file<ScenarioError>(file, "scenario file");
 
   // The --set overrides, parsed up front: a `control.reading` among them must be known before any key.
   struct Override {

@@ -155,16 +155,8 @@ std::filesystem::path run_dir(const std::filesystem::path& sweep_dir, const std:
 
 SweepSpec load_sweep(const std::filesystem::path& file) {
   const std::string name = file.string();
+  const toml::table root = detail::parse_toml_file<SweepError>(file, "sweep file");
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw SweepError(name + ": sweep file not found (or not a regular file)");
-  toml::table root;
-  try {
-    root = toml::parse_file(name);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << name << ':' << e.source().begin.line << ':' << e.source().begin.column << ": TOML syntax error: " << e.description();
-    throw SweepError(msg.str());
-  }
   SweepSpec spec;
   spec.file = file;
   for (const auto& [k, node] : root) {

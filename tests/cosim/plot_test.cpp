@@ -30,16 +30,7 @@ std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "
 
 // The uavcosim binary with `args`, its environment changed by `env` ("NAME=value ..."); stdout and stderr.
 testing::CommandResult run_uavcosim_with(const std::string& env, const std::string& args) {
-  const std::string command = env + " '" + UAVCOSIM_BINARY + "' " + args + " 2>&1";
-  testing::CommandResult result;
-  std::FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return result;
+  return testing::run_command(env + " " + testing::uavcosim_command() + " " + args + " 2>&1");
 }
 
 // `uavcosim plot ARGS` (with an optional environment); the test is skipped when matplotlib cannot be
