@@ -1,15 +1,24 @@
 #!/usr/bin/env python3
 """The paper's reading against the robust one, on crowds built to break them.
 
-Two studies, each a grid of (case, variant, seed) runs of `uavcosim run`, two at a time, one swarm thread
-per run. Every figure of the tables in docs/model.md ("The robust reading") and docs/reproduction.md comes
-from this script; its output is Markdown. A run is reused when its folder holds a complete run of the same
-binary (sha256) with the same overrides.
+Four studies of (case, variant, seed) runs of `uavcosim run`, two at a time, one swarm thread per run.
+Every figure of the tables in docs/model.md ("The robust reading") and docs/reproduction.md sections 3-5
+comes from this script. It prints Markdown, each table in a region
+
+    <!-- reading-study NAME -->
+    ...
+    <!-- end reading-study -->
+
+and with --fill PAGE replaces the regions of PAGE that this study makes (scripts/page_regions.py), so
+scripts/study.sh regenerates the page without copying by hand. A run is reused when its folder holds a
+complete run of the same binary (sha256) with the same overrides.
 
     scripts/reading-study.py ablation [--seeds N]   # robust minus each departure (--paper-plus: paper plus each)
     scripts/reading-study.py verdict  [--seeds N]   # both readings x K = 4, 8, 16 on the paper's settings
     scripts/reading-study.py rescue   [--seeds N]   # the fewest departures that make the paper's reading work
     scripts/reading-study.py timeline [--seeds N]   # the paper's Fig. 2 over time: switches, failure, recovery
+    scripts/reading-study.py first    [--seeds N]   # the first experiment from random starts, fixed and walking
+    ... --fill docs/reproduction.md                 # and write its tables into the page
 
 Seed r sets sumo.seed = r and uav.initial_seed = r. Metrics come from each run's summary.json:
 `converged` (the last third of the run, after formation) and `time_averaged` (the whole run), per class;
@@ -24,6 +33,8 @@ import os
 import statistics
 import subprocess
 import sys
+
+from page_regions import fill_regions, slug
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PARADE = "routes/parade/parade.toml"
@@ -105,25 +116,80 @@ def rescue(a):
                                case_sets + sets + [f"sumo.seed={seed}", f"uav.initial_seed={seed}"]) for seed in seeds]
         return statistics.mean(score(f.result()) for f in futures)
 
-    print(f"`scripts/reading-study.py rescue --seeds {a.seeds}` on `{scenario}`"
-          + (f" with `{' '.join(case_sets)}`" if case_sets else "") +
-          ": converged premium + regular satisfaction (2 = everyone satisfied), mean over seeds\n")
-    print("| round | departure added | score |")
-    print("|---|---|---|")
+    lines = [f"From `scripts/reading-study.py rescue --seeds {a.seeds}` on `{scenario}`"
+             + (f" with `{' '.join(case_sets)}`" if case_sets else "") +
+             " (converged premium + regular satisfaction, 2 = everyone satisfied; mean over seeds 1.."
+             f"{a.seeds}):", "", "| round | departure added | score |", "|---|---|---|"]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         best = mean_score([], pool)
-        print(f"| 0 | (the paper's reading) | {best:.2f} |")
+        lines.append(f"| 0 | (the paper's reading) | {best:.2f} |")
         for round_ in range(1, len(DEPARTURES) + len(ALTERNATIVES) + 1):
             options = [(k, v) for k, v in [(k, v) for k, v, _ in DEPARTURES] + ALTERNATIVES if k not in {c for c, _ in chosen}]
             scored = [(mean_score(chosen + [o], pool), o) for o in options]
             value, option = max(scored, key=lambda x: x[0])
             if value < best + 0.02:
-                print(f"| {round_} | none raises it by 0.02 (best: `{option[0]} = {option[1]}`, {value:.2f}) | |")
+                lines.append(f"| {round_} | none raises it by 0.02 (best: `{option[0]} = {option[1]}`, {value:.2f}) | |")
                 break
             chosen.append(option)
             best = value
-            print(f"| {round_} | `{option[0]} = {option[1]}` | {value:.2f} |")
+            lines.append(f"| {round_} | `{option[0]} = {option[1]}` | {value:.2f} |")
+    return {"rescue": "\n".join(lines)}
 
+FIRST_CASES = [
+    ("fixed users", "routes/paper/first-experiment.toml", []),
+    ("walking", "routes/paper/first-experiment-walking.toml", []),
+    ("fixed users, thermal noise, 300/100 Mbps", "routes/paper/first-experiment.toml",
+     ["radio.noise_dbm=-102.2", "qos.premium_target_mbps=300", "qos.regular_target_mbps=100"]),
+    ("walking, thermal noise, 300/100 Mbps", "routes/paper/first-experiment-walking.toml",
+     ["radio.noise_dbm=-102.2", "qos.premium_target_mbps=300", "qos.regular_target_mbps=100"]),
+]
+FIRST_VARIANTS = [("paper", ["control.reading=paper"]), ("robust", ["control.reading=robust"]),
+                  ("flocking", ["control.mode=flocking"])]
+
+
+def final_uavs(out):
+    """The UAVs' rows of the last instant of uavs.csv: [(x_m, y_m, channel), ...] of the alive ones."""
+    rows = list(csv.DictReader(open(os.path.join(out, "uavs.csv"))))
+    last = rows[-1]["time_s"]
+    return [(float(r["x_m"]), float(r["y_m"]), int(r["channel"])) for r in rows
+            if r["time_s"] == last and r["alive"] == "1"]
+
+
+def first(a):
+    """The first experiment (2 premium users 40 m apart, 1 regular 250 m away, 2 UAVs, 150 s) from random
+    starts in the scenario's box, fixed and walking, under Table 1 and the thermal-noise reading."""
+    seeds = range(1, a.seeds + 1)
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        jobs = {}
+        for name, scenario, sets in FIRST_CASES:
+            for variant, variant_sets in FIRST_VARIANTS:
+                for seed in seeds:
+                    out = os.path.join(a.out, "first", slug(name), f"{variant}-seed{seed}")
+                    jobs[(name, variant, seed)] = (out, pool.submit(
+                        run, a.binary, scenario, out, sets + variant_sets +
+                        ["uav.initial=random", f"sumo.seed={seed}", f"uav.initial_seed={seed}"]))
+        lines = [f"From `scripts/reading-study.py first --seeds {a.seeds}` (mean ± sd over seeds 1..{a.seeds}: "
+                 "seed r draws both UAV starts uniformly in the scenario's `initial_box_m`, 500 m × 250 m around "
+                 "the users, and the walking speeds; P = the two premium users, R = the regular one; converged "
+                 "= the last 50 s; separation and channels at t = 150 s):", "",
+                 "| case | controller | P satisfied | R satisfied | P mean rate [Mbps] | R mean rate [Mbps] "
+                 "| separation at the end [m] | seeds ending on two channels | flown per UAV [m] |",
+                 "|---|---|---|---|---|---|---|---|---|"]
+        for name, scenario, sets in FIRST_CASES:
+            for variant, _ in FIRST_VARIANTS:
+                runs = [jobs[(name, variant, seed)] for seed in seeds]
+                summaries = [future.result() for _, future in runs]
+                ends = [final_uavs(out) for out, _ in runs]
+                separation = [((u[0][0] - u[1][0]) ** 2 + (u[0][1] - u[1][1]) ** 2) ** 0.5 for u in ends]
+                two_channels = sum(1 for u in ends if len({c for _, _, c in u}) == 2)
+                conv = lambda cls, key: [r["converged"][cls][key] for r in summaries]
+                lines.append(
+                    f"| {name} | {variant} | {cell(conv('premium', 'satisfied_frac'), '{:.2f}')} "
+                    f"| {cell(conv('regular', 'satisfied_frac'), '{:.2f}')} "
+                    f"| {cell(conv('premium', 'mean_rate_mbps'), '{:.0f}')} "
+                    f"| {cell(conv('regular', 'mean_rate_mbps'), '{:.0f}')} | {cell(separation, '{:.0f}')} "
+                    f"| {two_channels} of {len(ends)} | {cell([r['mean_distance_flown_m'] for r in summaries], '{:.0f}')} |")
+    return {"first": "\n".join(lines)}
 
 TIMELINE_CASES = [
     ("rectangle, fixed users", "routes/paper/rectangle.toml", []),
@@ -141,8 +207,8 @@ def timeline(a):
     first channel switch, and how long after the failure premium satisfaction is back at its level of just
     before it (0 when it never drops; "never" counts the seeds where it does not come back)."""
     seeds = range(1, a.seeds + 1)
-    print(f"`scripts/reading-study.py timeline --seeds {a.seeds}`: mean over seeds 1..{a.seeds}; each cell is "
-          "premium / regular; 30 % of the UAVs fail at t = 15 s.\n")
+    lines = [f"From `scripts/reading-study.py timeline --seeds {a.seeds}` (mean over seeds 1..{a.seeds}; each cell "
+             "is premium / regular; 30 % of the UAVs fail at t = 15 s; rates in Mbps, unserved users count as 0):", ""]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         jobs = {}
         for name, scenario, sets in TIMELINE_CASES:
@@ -154,10 +220,10 @@ def timeline(a):
                         run, a.binary, scenario, out,
                         sets + [f"control.reading={reading}", f"sumo.seed={seed}", f"uav.initial_seed={seed}"]))
         for name, scenario, sets in TIMELINE_CASES:
-            print(f"#### {name}: `{scenario}`" + (f" with `{' '.join(sets)}`" if sets else "") + "\n")
-            print("| reading | | " + " | ".join(f"t = {t} s" for t in TIMELINE_TIMES_S) +
-                  " | first switch [s] | premium back to its pre-failure level, after the failure [s] |")
-            print("|---|---|" + "---|" * (len(TIMELINE_TIMES_S) + 2))
+            lines += [f"*{name}*: `{scenario}`" + (f" with `{' '.join(sets)}`" if sets else ""), ""]
+            lines.append("| reading | | " + " | ".join(f"t = {t} s" for t in TIMELINE_TIMES_S) +
+                         " | first switch [s] | premium back to its pre-failure level, after the failure [s] |")
+            lines.append("|---|---|" + "---|" * (len(TIMELINE_TIMES_S) + 2))
             for reading in ("paper", "robust"):
                 rates, sats, first_switch, recovered = [], [], [], []
                 for seed in seeds:
@@ -194,9 +260,11 @@ def timeline(a):
                         return f"{mean(found):.1f}"
                     return (f"{mean(found):.1f} ({len(found)} of {len(xs)} seeds; never in the others)" if found
                             else "never")
-                print(f"| {reading} | mean rate | " + " | ".join(rate_cells) + f" | {maybe(first_switch)} | {maybe(recovered)} |")
-                print(f"| {reading} | satisfied | " + " | ".join(sat_cells) + " | | |")
-            print()
+                lines.append(f"| {reading} | mean rate | " + " | ".join(rate_cells) +
+                             f" | {maybe(first_switch)} | {maybe(recovered)} |")
+                lines.append(f"| {reading} | satisfied | " + " | ".join(sat_cells) + " | | |")
+            lines.append("")
+    return {"timeline": "\n".join(lines)}
 
 
 _BINARY_SHA256 = {}
@@ -232,26 +300,25 @@ def cell(values, fmt):
     return f"{fmt.format(statistics.mean(values))} ± {fmt.format(sd)}"
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("study", choices=["ablation", "verdict", "rescue", "timeline"])
-    p.add_argument("--seeds", type=int, default=3)
-    p.add_argument("--jobs", type=int, default=2)
-    p.add_argument("--cases", nargs="*", default=None, help="case names (default: all of the study)")
-    p.add_argument("--paper-plus", action="store_true", help="ablation: also the paper with each departure alone")
-    p.add_argument("--out", default=os.path.join(ROOT, "out/reading-study"))
-    p.add_argument("--binary", default=os.path.join(ROOT, "build/release/cosim/uavcosim"))
-    a = p.parse_args()
-    if a.study == "rescue":
-        rescue(a)
-        return
-    if a.study == "timeline":
-        timeline(a)
-        return
+VERDICT_CASES = ["rectangle, fixed users", "rectangle, walking", "parade", "parade 150/50 Mbps"]
+
+
+def region_names(study):
+    """The names of the tables `study` makes (with its default cases), as the page's regions name them."""
+    if study in ("first", "timeline", "rescue"):
+        return [study]
+    cases = list(CASES) if study == "ablation" else VERDICT_CASES
+    return ([f"{study}/{slug(c)}" for c in cases] + [f"{study}/across"] +
+            (["ablation/paper-robust"] if study == "ablation" else []))
+
+
+def grid(a):
+    """ablation and verdict: every (case, variant, seed) run; one table per case, one across the cases and,
+    for ablation, the paper's and the robust reading's rows of every case side by side."""
     variants = ablation_variants(a.paper_plus) if a.study == "ablation" else verdict_variants()
-    cases = a.cases or (list(CASES) if a.study == "ablation" else
-                        ["rectangle, fixed users", "rectangle, walking", "parade", "parade 150/50 Mbps"])
+    cases = a.cases or (list(CASES) if a.study == "ablation" else VERDICT_CASES)
     seeds = range(1, a.seeds + 1)
+    command = f"scripts/reading-study.py {a.study} --seeds {a.seeds}" + (" --paper-plus" if a.paper_plus else "")
     jobs = {}
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         for c in cases:
@@ -261,17 +328,19 @@ def main():
                     out = os.path.join(a.out, a.study, c.replace(" ", "_").replace("/", "-").replace(",", ""), f"v{v}-seed{seed}")
                     jobs[(c, v, seed)] = pool.submit(run, a.binary, scenario, out,
                                                      case_sets + sets + [f"sumo.seed={seed}", f"uav.initial_seed={seed}"])
-    print(f"`scripts/reading-study.py {a.study} --seeds {a.seeds}`: mean ± sd over seeds 1..{a.seeds}; "
-          "P = premium, R = regular; converged = the last third of the run, whole = the whole run.\n")
+    results = {key: future.result() for key, future in jobs.items()}
+    blocks = {}
     for c in cases:
         scenario, case_sets = CASES[c]
-        print(f"#### {c}: `{scenario}`" + (f" with `{' '.join(case_sets)}`" if case_sets else "") + "\n")
-        print("| variant | P satisfied (converged) | P served (converged) | R satisfied (converged) | R served (converged) "
-              "| P satisfied (whole) | R satisfied (whole) | switches | min separation, converged [m] | backhaul connected, converged "
-              "| flown per UAV [m] |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|")
+        lines = [f"*{c}*: `{scenario}`" + (f" with `{' '.join(case_sets)}`" if case_sets else "") +
+                 f", from `{command}` (mean ± sd over seeds 1..{a.seeds}; P = premium, R = regular; converged = "
+                 "the last third of the run, whole = the whole run):", "",
+                 "| variant | P satisfied (converged) | P served (converged) | R satisfied (converged) | R served (converged) "
+                 "| P satisfied (whole) | R satisfied (whole) | switches | min separation, converged [m] | backhaul connected, converged "
+                 "| flown per UAV [m] |",
+                 "|---|---|---|---|---|---|---|---|---|---|---|"]
         for v, (name, _) in enumerate(variants):
-            runs = [jobs[(c, v, s)].result() for s in seeds]
+            runs = [results[(c, v, s)] for s in seeds]
             cells = [cell([r["converged"]["premium"]["satisfied_frac"] for r in runs], "{:.2f}"),
                      cell([r["converged"]["premium"]["served_frac"] for r in runs], "{:.2f}"),
                      cell([r["converged"]["regular"]["satisfied_frac"] for r in runs], "{:.2f}"),
@@ -282,30 +351,72 @@ def main():
                      cell([r["converged"]["min_uav_separation_m"] or 0.0 for r in runs], "{:.0f}"),
                      cell([r["converged"]["backhaul_connected_frac"] for r in runs], "{:.2f}"),
                      cell([r["mean_distance_flown_m"] for r in runs], "{:.0f}")]
-            print(f"| {name} | " + " | ".join(cells) + " |")
-        print()
+            lines.append(f"| {name} | " + " | ".join(cells) + " |")
+        blocks[f"{a.study}/{slug(c)}"] = "\n".join(lines)
+
     # One line per variant over every case: what a departure is worth across crowds, not in one.
-    print(f"#### Across the {len(cases)} cases\n")
-    print("Mean over the cases of each case's mean over seeds (converged window); `worse in` lists the cases "
-          "where premium or regular satisfaction is at least 0.05 below the reference (ablation: robust; "
-          "verdict: the first row).\n")
-    print("| variant | P satisfied | R satisfied | min separation [m] | worse in |")
-    print("|---|---|---|---|---|")
     def case_mean(c, v, metric):
-        return statistics.mean(metric(jobs[(c, v, s)].result()) for s in seeds)
+        return statistics.mean(metric(results[(c, v, s)]) for s in seeds)
     p_sat = lambda r: r["converged"]["premium"]["satisfied_frac"]
     r_sat = lambda r: r["converged"]["regular"]["satisfied_frac"]
     sep = lambda r: r["converged"]["min_uav_separation_m"] or 0.0
     reference = 1 if a.study == "ablation" else 0
+    lines = [f"From `{command}`: the mean over the {len(cases)} cases of each case's mean over seeds (converged "
+             "window); `worse in` lists the cases where premium or regular satisfaction is at least 0.05 below "
+             f"the `{variants[reference][0]}` row.", "",
+             "| variant | P satisfied | R satisfied | min separation [m] | worse in |", "|---|---|---|---|---|"]
     for v, (name, _) in enumerate(variants):
         worse = [c for c in cases if v != reference and (
             case_mean(c, v, p_sat) < case_mean(c, reference, p_sat) - 0.05 or
             case_mean(c, v, r_sat) < case_mean(c, reference, r_sat) - 0.05)]
-        print(f"| {name} | {statistics.mean(case_mean(c, v, p_sat) for c in cases):.2f} "
-              f"| {statistics.mean(case_mean(c, v, r_sat) for c in cases):.2f} "
-              f"| {statistics.mean(case_mean(c, v, sep) for c in cases):.0f} | {'; '.join(worse) or '-'} |")
-    print()
+        lines.append(f"| {name} | {statistics.mean(case_mean(c, v, p_sat) for c in cases):.2f} "
+                     f"| {statistics.mean(case_mean(c, v, r_sat) for c in cases):.2f} "
+                     f"| {statistics.mean(case_mean(c, v, sep) for c in cases):.0f} | {'; '.join(worse) or '-'} |")
+    blocks[f"{a.study}/across"] = "\n".join(lines)
 
+    if a.study == "ablation":
+        paper, robust = 0, 1
+        lines = [f"The `paper` and `robust` rows of each case's table of `{command}` (mean ± sd over seeds "
+                 f"1..{a.seeds}, converged window):", "",
+                 "| case | paper: P / R satisfied | robust: P / R satisfied | robust: R served | robust: min separation [m] "
+                 "| robust: backhaul connected | robust: flown per UAV [m] |", "|---|---|---|---|---|---|---|"]
+        for c in cases:
+            def of(v, metric, fmt):
+                return cell([metric(results[(c, v, s)]) for s in seeds], fmt)
+            lines.append(
+                f"| {c} | {of(paper, p_sat, '{:.2f}')} / {of(paper, r_sat, '{:.2f}')} "
+                f"| {of(robust, p_sat, '{:.2f}')} / {of(robust, r_sat, '{:.2f}')} "
+                f"| {of(robust, lambda r: r['converged']['regular']['served_frac'], '{:.2f}')} "
+                f"| {of(robust, sep, '{:.0f}')} "
+                f"| {of(robust, lambda r: r['converged']['backhaul_connected_frac'], '{:.2f}')} "
+                f"| {of(robust, lambda r: r['mean_distance_flown_m'], '{:.0f}')} |")
+        blocks["ablation/paper-robust"] = "\n".join(lines)
+    return blocks
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("study", choices=["ablation", "verdict", "rescue", "timeline", "first"])
+    p.add_argument("--seeds", type=int, default=3)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--cases", nargs="*", default=None, help="case names (default: all of the study)")
+    p.add_argument("--paper-plus", action="store_true", help="ablation: also the paper with each departure alone")
+    p.add_argument("--out", default=os.path.join(ROOT, "out/reading-study"))
+    p.add_argument("--binary", default=os.path.join(ROOT, "build/release/cosim/uavcosim"))
+    p.add_argument("--fill", nargs="+", metavar="PAGE", default=[],
+                   help="write the tables into PAGE's regions <!-- reading-study NAME --> of this study "
+                        "(NAME: first, rescue, timeline, STUDY/across, STUDY/<case>, ablation/paper-robust)")
+    a = p.parse_args()
+    blocks = {"rescue": rescue, "timeline": timeline, "first": first}.get(a.study, grid)(a)
+    for name, text in blocks.items():
+        print(f"<!-- reading-study {name} -->\n{text.rstrip()}\n<!-- end reading-study -->\n")
+    for page in a.fill:
+        try:
+            count = fill_regions(page, "reading-study", blocks,
+                                 owns=lambda name: name == a.study or name.startswith(a.study + "/"))
+        except ValueError as e:
+            sys.exit(f"reading-study: {e}")
+        print(f"reading-study: {count} {a.study} tables written into {os.path.relpath(page, ROOT)}", file=sys.stderr)
 
 if __name__ == "__main__":
     main()

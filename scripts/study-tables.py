@@ -17,8 +17,9 @@ failure recovered), with the number of runs behind a value where it is not all o
 import argparse
 import csv
 import os
-import re
 import sys
+
+from page_regions import fill_regions
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -31,6 +32,7 @@ VERDICT_COLUMNS = [
     ("P fulfilment", "converged_premium_fulfilment", 2),
     ("R fulfilment", "converged_regular_fulfilment", 2),
     ("P recovery [s]", "premium_recovery_s", 1),
+    ("R recovery [s]", "regular_recovery_s", 1),
     ("flown per UAV [m]", "mean_distance_flown_m", 0),
     ("min separation [m]", "converged_min_uav_separation_m", 0),
 ]
@@ -123,17 +125,11 @@ def main():
     if args.print_name:
         print(tables[args.print_name]())
         return
-    with open(args.page) as f:
-        page = f.read()
-    pattern = re.compile(r"(<!-- study-table (\S+) -->\n).*?(<!-- end study-table -->)", re.S)
-    missing = [name for name in re.findall(r"<!-- study-table (\S+) -->", page) if name not in tables]
-    if missing:
-        sys.exit(f"study-tables: {args.page} asks for unknown tables {missing} (known: {sorted(tables)})")
-    page, count = pattern.subn(lambda m: m.group(1) + tables[m.group(2)]() + "\n" + m.group(3), page)
-    with open(args.page, "w") as f:
-        f.write(page)
+    try:
+        count = fill_regions(args.page, "study-table", tables)
+    except ValueError as e:
+        sys.exit(f"study-tables: {e}")
     print(f"study-tables: {count} tables written into {os.path.relpath(args.page, ROOT)}")
-
 
 if __name__ == "__main__":
     main()

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Regenerates the data, tables and figures of docs/reproduction.md's Fig. 5 and verdict sections: the
-# shipped sweeps (uavcosim sweep: a rerun reuses the complete runs of the same parameters), their tables
+# Regenerates every table and figure of docs/reproduction.md from nothing: the shipped sweeps of sections
+# 6-7 (uavcosim sweep: a rerun reuses the complete runs of the same parameters), their tables
 # (scripts/study-tables.py writes them into the page between its markers) and figures (uavcosim plot,
-# copied into docs/figures/study/), then the tables of the page's sections 2-5 (scripts/reading-study.py,
-# whose Markdown it prints; skip with STUDY_SKIP_READING=1). From nothing, on 2 cores: about 36 minutes
-# for the sweeps (measured with other work on the machine) and 20 for reading-study.py.
+# copied into docs/figures/study/), the single runs behind the maps and timelines of sections 2-3, and the
+# tables of sections 2-5 (scripts/reading-study.py --fill, into the page's own markers; skip them with
+# STUDY_SKIP_READING=1). Only the prose is written by hand: check it against the new tables.
+# From nothing, on the 2-core machine of docs/performance.md with nothing else running: 16 minutes (940 s) for
+# the sweeps, 18 minutes (1,100 s) for reading-study.py, 34 minutes (2,059 s) in all (measured 2026-12-13).
 #   scripts/study.sh [OUT]        # default out/study; use a fresh OUT after a rebuild: a sweep folder
-#                                 # reuses its complete runs whatever binary wrote them
+#                                 # reuses its complete runs whatever binary wrote them (reading-study.py
+#                                 # reuses a run only from the same binary)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/study}
@@ -56,11 +59,20 @@ plot fig5-walking fig5-walking --x uav.count --by control.reading
 for s in speed size share; do plot "$s" "$s" --by control.mode+control.reading; done
 python3 scripts/study-tables.py --out-root "$out"
 if [ "${STUDY_SKIP_READING:-0}" != 1 ]; then
-  # Sections 2-5: the Markdown tables on stdout, to paste where the page names each command.
-  python3 scripts/reading-study.py timeline --seeds 3 > "$out/reading-timeline.md"
-  python3 scripts/reading-study.py verdict --seeds 5 > "$out/reading-verdict.md"
-  python3 scripts/reading-study.py rescue --seeds 3 > "$out/reading-rescue.md"
-  python3 scripts/reading-study.py ablation --seeds 3 --paper-plus > "$out/reading-ablation.md"
-  echo "study: sections 2-5's tables in $out/reading-*.md"
+  # Sections 2-5: each study's tables into the page's <!-- reading-study NAME --> regions, and the whole
+  # Markdown beside the runs.
+  t0=$(date +%s)
+  reading() {  # STUDY ARGS...
+    local study=$1
+    shift
+    python3 scripts/reading-study.py "$study" "$@" --binary "$bin" --out "$out/reading-study" \
+      --fill docs/reproduction.md > "$out/reading-$study.md"
+  }
+  reading first --seeds 5
+  reading timeline --seeds 3
+  reading verdict --seeds 5
+  reading rescue --seeds 3
+  reading ablation --seeds 3 --paper-plus
+  echo "study: sections 2-5's tables (reading-study.py) in $(( $(date +%s) - t0 )) s"
 fi
 echo "study: everything in $(( $(date +%s) - start )) s"

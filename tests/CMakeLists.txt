@@ -28,3 +28,11 @@ if(UAVCOSIM_BUILD_COSIM)
   set_tests_properties(Sweep.SlurmJobArrayGivesTheSameSweepCsv PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
+
+# The study page's scripts (Python, standard library only; no runs): their regions, and that every table
+# of docs/reproduction.md is one that scripts/study.sh regenerates.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Scripts.StudyPageRegionsAreRewrittenAndAllMadeByTheScripts
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/study_page_test.py ${PROJECT_SOURCE_DIR})
+endif()

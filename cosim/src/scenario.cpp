@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -383,6 +384,75 @@ std::vector<uav::FailureEvent> read_failures(const toml::node& node, const std::
   return events;
 }
 
+// `--set failures.<N>.<field>=value`: a field of the N-th [[failures]] event of the file (from 0), or of
+// a new event when N is the number of events before it.
+struct FailureOverride {
+  std::size_t index = 0;
+  std::string field, where;
+  toml::table parsed;  // { v = value }
+};
+
+FailureOverride parse_failure_override(const std::string& key, const std::string& value, const std::string& where) {
+  const auto dot = key.find('.');
+  const std::string index = key.substr(0, dot), field = dot == std::string::npos ? "" : key.substr(dot + 1);
+  if (index.empty() || index.size() > 6 || !std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+      (field != "time_s" && field != "fraction" && field != "uav_ids"))
+    throw ScenarioError(where + ": expected failures.<N>.<field>=value, N the event's index in the file (from 0), field " +
+                        "time_s, fraction or uav_ids (e.g. failures.0.time_s=150)");
+  FailureOverride o{static_cast<std::size_t>(std::stoul(index)), field, where, {}};
+  try {
+    o.parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    throw ScenarioError(where + ": [failures] " + field + " must be a number" +
+                        (field == "uav_ids" ? std::string(" array, e.g. [0, 3]") : std::string()));
+  }
+  return o;
+}
+
+// Applies the overrides in index order: a field of an existing event replaces it (fraction and uav_ids
+// replace each other); the next index after the last event starts a new one, which must get time_s and
+// exactly one of fraction and uav_ids.
+void apply_failure_overrides(std::vector<uav::FailureEvent>& events, std::vector<FailureOverride> overrides) {
+  std::stable_sort(overrides.begin(), overrides.end(),
+                   [](const FailureOverride& a, const FailureOverride& b) { return a.index < b.index; });
+  for (std::size_t i = 0; i < overrides.size();) {
+    const std::size_t index = overrides[i].index;
+    if (index > events.size())
+      throw ScenarioError(overrides[i].where + ": the scenario has " + std::to_string(events.size()) +
+                          " [[failures]] event(s) here; a new one is failures." + std::to_string(events.size()));
+    const bool added = index == events.size();
+    if (added) events.emplace_back();
+    uav::FailureEvent& event = events[index];
+    bool has_time = !added, has_fraction = !added && event.uav_ids.empty(), has_ids = !added && !event.uav_ids.empty();
+    const std::string first_where = overrides[i].where;
+    for (; i < overrides.size() && overrides[i].index == index; ++i) {
+      const FailureOverride& o = overrides[i];
+      const toml::node& v = *o.parsed.get("v");
+      if (o.field == "time_s") {
+        event.time_s = read_real(v, o.where, "failures", o.field);
+        has_time = true;
+      } else if (o.field == "fraction") {
+        event.fraction = read_real(v, o.where, "failures", o.field);
+        event.uav_ids.clear();
+        has_fraction = true;
+        has_ids = false;
+      } else {
+        const toml::array* ids = v.as_array();
+        if (!ids || ids->empty()) fail_at(o.where, "failures", o.field, "must be a non-empty array of UAV indices");
+        event.uav_ids.clear();
+        for (const toml::node& id : *ids)
+          event.uav_ids.push_back(static_cast<int>(read_integer(id, o.where, "failures", o.field)));
+        event.fraction = 0.0;
+        has_ids = true;
+        has_fraction = false;
+      }
+    }
+    if (!has_time) fail_at(first_where, "failures", "time_s", "is missing for the new event failures." + std::to_string(index));
+    if (has_fraction == has_ids)
+      fail_at(first_where, "failures", "", "failures." + std::to_string(index) + " needs exactly one of fraction and uav_ids");
+  }
+}
+
 std::string known_keys_of(const std::string& section) {
   std::string keys;
   for (const Binding& b : bindings())
@@ -471,6 +541,8 @@ const std::vector<ScenarioKey>& scenario_keys() {
     out.push_back({"failures", "fraction", "-", "-",
                    "Fraction of the fleet that fails, [0, 1]: lround(fraction × count) alive UAVs, chosen with [sumo] seed."});
     out.push_back({"failures", "uav_ids", "-", "-", "UAV indices that fail, in [0, count) (instead of fraction)."});
+    out.push_back({"failures", "<N>.<field>", "-", "(none)",
+                   "A pattern for --set and sweeps, not a file key: `--set failures.0.time_s=150` sets time_s, fraction or uav_ids of the N-th [[failures]] event of the file (from 0; fraction and uav_ids replace each other). N = the number of events adds one, which needs time_s and fraction or uav_ids, e.g. `--set failures.0.time_s=150 --set failures.0.fraction=0.3` on a scenario without failures."});
     return out;
   }();
   return keys;
@@ -540,6 +612,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
   };
   std::vector<Override> parsed_overrides;
   std::vector<CrowdOverride> crowd_overrides;  // from --set, in their order
+  std::vector<FailureOverride> failure_overrides;
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     const auto dot = o.find('.');
@@ -565,6 +638,10 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       CrowdOverride c = crowd_key(parts, parsed.where);
       c.value = crowd_value_text(*parsed.parsed.get("v"), parsed.where, c.key());
       crowd_overrides.push_back(std::move(c));
+      continue;
+    }
+    if (parsed.section == "failures") {
+      failure_overrides.push_back(parse_failure_override(parsed.key, value, parsed.where));
       continue;
     }
     if (!find_binding(parsed.section, parsed.key))
@@ -624,6 +701,7 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
     where[o.section + "." + o.key] = o.where;
     if (o.section == "sumo" && o.key == "config") has_config = true;
   }
+  apply_failure_overrides(s.failures, std::move(failure_overrides));
   // One per key, the file's first and then every --set in order, so the last --set wins.
   {
     std::map<std::tuple<std::string, std::string, std::string>, CrowdOverride> by_key;

@@ -70,9 +70,20 @@ std::string render_toml(const toml::node& node, const std::string& where, const 
 // Keys whose values are paths: relative ones are taken from the sweep file's folder.
 bool is_path_key(const std::string& key) { return key == "users.file" || key == "sumo.config"; }
 
-// A scenario key a sweep may set: `section.key` from scenario_keys() (not [[failures]], an array of
-// tables), or `crowd.<element>.<id>.<attribute>` (checked against the route files by each run).
+// A scenario key a sweep may set: `section.key` from scenario_keys(), `failures.<N>.<field>` (a field of
+// the N-th [[failures]] event, checked by each point's load), or `crowd.<element>.<id>.<attribute>`
+// (checked against the route files by each run).
 void check_key(const std::string& key, const std::string& where) {
+  if (key.rfind("failures.", 0) == 0) {
+    const std::string rest = key.substr(9);
+    const auto dot = rest.find('.');
+    const std::string index = rest.substr(0, dot), field = dot == std::string::npos ? "" : rest.substr(dot + 1);
+    if (!index.empty() && std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+        (field == "time_s" || field == "fraction" || field == "uav_ids"))
+      return;
+    throw SweepError(where + ": \"" + key + "\" is not a failures key: expected failures.<N>.<field>, field time_s, " +
+                     "fraction or uav_ids (e.g. failures.0.time_s)");
+  }
   if (key.rfind("crowd.", 0) == 0) {
     std::vector<std::string> parts;
     std::stringstream in(key.substr(6));

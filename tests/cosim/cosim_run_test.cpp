@@ -226,6 +226,7 @@ TEST(CosimRun, EveryShippedPaperScenarioRuns) {
     bool static_users;
   };
   for (const Expected& e : {Expected{"routes/paper/first-experiment.toml", 3, 0, 2, true},
+                            Expected{"routes/paper/first-experiment-walking.toml", 3, 0, 2, false},
                             Expected{"routes/paper/rectangle.toml", 600, 1, 10, true},
                             Expected{"routes/paper/rectangle-paper-targets.toml", 600, 1, 10, true},
                             Expected{"routes/paper/rectangle-walking.toml", 600, 1, 10, false}}) {
@@ -244,12 +245,48 @@ TEST(CosimRun, EveryShippedPaperScenarioRuns) {
   EXPECT_EQ(paper["infeasible_targets_mbps"], nlohmann::json::array({300.0}));
 }
 
+// A shipped fixed-users CSV as id -> {class, x_m, y_m}.
+std::map<std::string, std::vector<std::string>> fixed_users_of(const std::string& relative_path) {
+  std::map<std::string, std::vector<std::string>> fixed;
+  for (const auto& row : read_csv(source_dir() / relative_path))
+    if (!row.empty() && row[0][0] != '#' && row[0] != "person_id") fixed[row[0]] = {row[1], row[2], row[3]};
+  return fixed;
+}
+
+// The first experiment's three walkers start where its fixed users stand (first-experiment.users.csv),
+// on the row y = 0 whose sidewalk SUMO reports at y = 0, and walk east.
+TEST(CosimRun, TheFirstExperimentsWalkersStartWhereItsFixedUsersStandAndWalkEast) {
+  auto fixed = fixed_users_of("routes/paper/first-experiment.users.csv");
+  ASSERT_EQ(fixed.size(), 3u);
+  const auto out = fresh_dir("first-walking-start");
+  const CommandResult r = run_uavcosim("run '" + (source_dir() / "routes/paper/first-experiment-walking.toml").string() +
+                                       "' --out '" + out.string() + "' --quiet --set run.duration_s=10" +
+                                       " --set run.record_users_every_s=0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::map<std::string, std::pair<double, double>> first_x, last_x;  // id -> (time, x) of first and last row
+  for (const auto& row : read_csv(out / "users.csv")) {
+    if (row.empty() || row[0] == "time_s") continue;
+    ASSERT_TRUE(fixed.count(row[1])) << "a walker that is not a fixed user: " << row[1];
+    EXPECT_EQ(row[2], fixed[row[1]][0]) << row[1];
+    EXPECT_NEAR(std::stod(row[4]), std::stod(fixed[row[1]][2]), 1e-6) << row[1];
+    const std::pair<double, double> at{std::stod(row[0]), std::stod(row[3])};
+    if (!first_x.count(row[1])) first_x[row[1]] = at;
+    last_x[row[1]] = at;
+  }
+  ASSERT_EQ(first_x.size(), 3u);
+  for (const auto& [id, first] : first_x) {
+    // At most one 0.1 s step of walking (pedestrian speeds are below 2 m/s) before the first row.
+    EXPECT_NEAR(first.second, std::stod(fixed[id][1]), 2.0 * first.first + 1e-6) << id;
+    const double speed_mps = (last_x[id].second - first.second) / (last_x[id].first - first.first);
+    EXPECT_GT(speed_mps, 0.5) << id << " walks east";
+    EXPECT_LT(speed_mps, 2.5) << id;
+  }
+}
+
 // The walking rectangle's persons start where the fixed users of rectangle.users.csv stand: same ids and
 // classes, x within one step's walk, y snapped to a row at most 6 m away (scripts/make-paper-crowd.py).
 TEST(CosimRun, ThePaperRectanglesWalkersStartWhereItsFixedUsersStand) {
-  std::map<std::string, std::vector<std::string>> fixed;  // id -> class, x_m, y_m
-  for (const auto& row : read_csv(source_dir() / "routes/paper/rectangle.users.csv"))
-    if (!row.empty() && row[0][0] != '#' && row[0] != "person_id") fixed[row[0]] = {row[1], row[2], row[3]};
+  auto fixed = fixed_users_of("routes/paper/rectangle.users.csv");
   ASSERT_EQ(fixed.size(), 600u);
   const auto out = fresh_dir("paper-walking-start");
   const CommandResult r = run_uavcosim("run '" + (source_dir() / "routes/paper/rectangle-walking.toml").string() +

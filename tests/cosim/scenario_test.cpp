@@ -93,6 +93,40 @@ TEST(Scenario, FailuresThatLeaveNoUavAreRefused) {
   EXPECT_NE(with("[[failures]]\nwhen = 1.0\nfraction = 0.1\n").find("when"), std::string::npos);
 }
 
+TEST(Scenario, FailureOverridesChangeTheNthEventOrAddTheNextOne) {
+  const auto dir = fresh_dir("scenario-failure-overrides");
+  const auto file = write_file(dir, "s.toml", std::string(minimal) + "[[failures]]\ntime_s = 15.0\nfraction = 0.3\n");
+  const Scenario moved = load_scenario(file, {"failures.0.time_s=150"});
+  ASSERT_EQ(moved.failures.size(), 1u);
+  EXPECT_EQ(moved.failures[0].time_s, 150.0);
+  EXPECT_EQ(moved.failures[0].fraction, 0.3);
+  // uav_ids replaces the fraction (and the other way round): still exactly one of the two.
+  const Scenario by_id = load_scenario(file, {"failures.0.uav_ids=[2, 5]"});
+  EXPECT_EQ(by_id.failures[0].uav_ids, (std::vector<int>{2, 5}));
+  EXPECT_EQ(by_id.failures[0].time_s, 15.0);
+  EXPECT_EQ(load_scenario(file, {"failures.0.uav_ids=[2]", "failures.0.fraction=0.1"}).failures[0].uav_ids.size(), 0u);
+  // The next index adds an event, given its time and one of fraction and uav_ids, in any order.
+  const Scenario added = load_scenario(file, {"failures.1.fraction=0.2", "failures.1.time_s=40"});
+  ASSERT_EQ(added.failures.size(), 2u);
+  EXPECT_EQ(added.failures[1].time_s, 40.0);
+  EXPECT_EQ(added.failures[1].fraction, 0.2);
+  const nlohmann::json resolved = added.resolved();
+  EXPECT_EQ(resolved["failures"].size(), 2u);
+  // What is wrong is named, with the --set that did it.
+  EXPECT_NE(error_of(file, {"failures.2.time_s=40"}).find("--set failures.2.time_s=40: the scenario has 1 [[failures]] event"),
+            std::string::npos);
+  EXPECT_NE(error_of(file, {"failures.1.time_s=40"}).find("failures.1 needs exactly one of fraction and uav_ids"),
+            std::string::npos);
+  EXPECT_NE(error_of(file, {"failures.1.fraction=0.2"}).find("time_s is missing for the new event failures.1"),
+            std::string::npos);
+  EXPECT_NE(error_of(file, {"failures.0.when=3"}).find("expected failures.<N>.<field>=value"), std::string::npos);
+  EXPECT_NE(error_of(file, {"failures.x.time_s=3"}).find("expected failures.<N>.<field>=value"), std::string::npos);
+  EXPECT_NE(error_of(file, {"failures.0.time_s=soon"}).find("[failures] time_s must be a number"), std::string::npos);
+  EXPECT_NE(error_of(file, {"failures.0.time_s=-1"}).find("time_s"), std::string::npos);  // the schedule's own check
+  // run.failures = false still drops them all, the added one too.
+  EXPECT_TRUE(load_scenario(file, {"failures.1.fraction=0.2", "failures.1.time_s=40", "run.failures=false"}).failures.empty());
+}
+
 TEST(Scenario, AMissingFileOrMissingConfigIsNamed) {
   EXPECT_NE(error_of("/nonexistent/s.toml").find("/nonexistent/s.toml: scenario file not found"), std::string::npos);
   const auto dir = fresh_dir("scenario-noconfig");

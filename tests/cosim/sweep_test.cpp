@@ -63,6 +63,8 @@ TEST(SweepFile, MalformedOrInconsistentFilesAreRefusedWithTheFileAndKey) {
       {"[axes]\n\"uav.count\" = []\n", "\"uav.count\" is empty"},
       {"[axes]\n\"uav.count\" = 3\n", "must be an array of values"},
       {"[axes]\n\"crowd.vType.regular\" = [1]\n", "is not a crowd key"},
+      {"[axes]\n\"failures.0.when\" = [1]\n", "is not a failures key"},
+      {"[axes]\n\"failures.time_s\" = [1]\n", "is not a failures key"},
       {"combine = \"zip\"\n[axes]\n\"uav.count\" = [2, 3]\n\"qos.regular_target_mbps\" = [5.0]\n",
        "needs axes of one length"},
       {"combine = \"mix\"\n", "combine must be"},
@@ -123,6 +125,19 @@ TEST(SweepPlan, RepetitionRAddsRToBothBaseSeedsAndZipPairsTheAxes) {
     EXPECT_EQ(r.axis_values.at(0).value == "2", r.axis_values.at(1).value == "5.0") << r.id;
     EXPECT_EQ(r.id, r.point + "-r" + std::to_string(r.repetition));
   }
+}
+
+TEST(SweepPlan, AFailuresAxisMovesTheScenariosEventInEachPoint) {
+  const auto plan = plan_sweep(load_sweep(sweep_file("failure-time", "[axes]\n\"failures.0.time_s\" = [1.0, 4.0]\n")));
+  ASSERT_EQ(plan.runs.size(), 2U);
+  std::set<double> times;
+  for (const PlannedRun& r : plan.runs) {
+    const Scenario s = load_scenario(plan.base, r.overrides);
+    ASSERT_EQ(s.failures.size(), 1U);
+    EXPECT_EQ(s.failures[0].uav_ids, (std::vector<int>{1}));  // walk.toml's event, only its time moved
+    times.insert(s.failures[0].time_s);
+  }
+  EXPECT_EQ(times, (std::set<double>{1.0, 4.0}));
 }
 
 TEST(SweepPlan, TheAxesOfAGroupAdvanceTogetherAsOneAxisOfTheProduct) {

@@ -104,7 +104,8 @@ struct ScenarioKey {
 
 /// Reads, resolves and validates a scenario file. `overrides` are "section.key=value" strings applied
 /// on top of the file (value in TOML syntax; a bare word is a string), "crowd.<element>.<id>.<attribute>=value"
-/// for crowd keys. With `[users] source = "static"` the users file is read and checked here too, and with
+/// for crowd keys, "failures.<N>.<field>=value" for a field of the N-th [[failures]] event (N = their
+/// number adds one). With `[users] source = "static"` the users file is read and checked here too, and with
 /// crowd keys the route and additional files of `[sumo] config` (plan_crowd_overrides), so that a bad
 /// file or key stops a run before it writes anything.
 /// Throws ScenarioError.
