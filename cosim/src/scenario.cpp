@@ -393,18 +393,16 @@ struct FailureOverride {
 };
 
 FailureOverride parse_failure_override(const std::string& key, const std::string& value, const std::string& where) {
-  const auto dot = key.find('.');
-  const std::string index = key.substr(0, dot), field = dot == std::string::npos ? "" : key.substr(dot + 1);
-  if (index.empty() || index.size() > 6 || !std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
-      (field != "time_s" && field != "fraction" && field != "uav_ids"))
+  if (!is_failures_key("failures." + key))
     throw ScenarioError(where + ": expected failures.<N>.<field>=value, N the event's index in the file (from 0), field " +
                         "time_s, fraction or uav_ids (e.g. failures.0.time_s=150)");
-  FailureOverride o{static_cast<std::size_t>(std::stoul(index)), field, where, {}};
+  const auto dot = key.find('.');
+  FailureOverride o{static_cast<std::size_t>(std::stoul(key.substr(0, dot))), key.substr(dot + 1), where, {}};
   try {
     o.parsed = toml::parse("v = " + value);
   } catch (const toml::parse_error&) {
-    throw ScenarioError(where + ": [failures] " + field + " must be a number" +
-                        (field == "uav_ids" ? std::string(" array, e.g. [0, 3]") : std::string()));
+    throw ScenarioError(where + ": [failures] " + o.field + " must be a number" +
+                        (o.field == "uav_ids" ? std::string(" array, e.g. [0, 3]") : std::string()));
   }
   return o;
 }
@@ -519,6 +517,17 @@ void check(bool ok, const std::string& file, const std::string& section, const s
 }
 
 }  // namespace
+
+bool is_failures_key(const std::string& key) {
+  if (key.rfind("failures.", 0) != 0) return false;
+  const std::string rest = key.substr(9);
+  const auto dot = rest.find('.');
+  if (dot == std::string::npos) return false;
+  const std::string index = rest.substr(0, dot), field = rest.substr(dot + 1);
+  return !index.empty() && index.size() <= 6 &&
+         std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+         (field == "time_s" || field == "fraction" || field == "uav_ids");
+}
 
 const std::vector<ScenarioKey>& scenario_keys() {
   static const std::vector<ScenarioKey> keys = [] {

@@ -75,12 +75,7 @@ bool is_path_key(const std::string& key) { return key == "users.file" || key == 
 // (checked against the route files by each run).
 void check_key(const std::string& key, const std::string& where) {
   if (key.rfind("failures.", 0) == 0) {
-    const std::string rest = key.substr(9);
-    const auto dot = rest.find('.');
-    const std::string index = rest.substr(0, dot), field = dot == std::string::npos ? "" : rest.substr(dot + 1);
-    if (!index.empty() && std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-        (field == "time_s" || field == "fraction" || field == "uav_ids"))
-      return;
+    if (is_failures_key(key)) return;
     throw SweepError(where + ": \"" + key + "\" is not a failures key: expected failures.<N>.<field>, field time_s, " +
                      "fraction or uav_ids (e.g. failures.0.time_s)");
   }

@@ -102,6 +102,11 @@ struct ScenarioKey {
 /// Every key a scenario file may contain, in documentation order.
 [[nodiscard]] const std::vector<ScenarioKey>& scenario_keys();
 
+/// True for "failures.<N>.<field>", the --set and sweep form of a [[failures]] event's field: N a decimal
+/// event index of at most 6 digits, field time_s, fraction or uav_ids. Whether event N exists is checked
+/// by load_scenario.
+[[nodiscard]] bool is_failures_key(const std::string& key);
+
 /// Reads, resolves and validates a scenario file. `overrides` are "section.key=value" strings applied
 /// on top of the file (value in TOML syntax; a bare word is a string), "crowd.<element>.<id>.<attribute>=value"
 /// for crowd keys, "failures.<N>.<field>=value" for a field of the N-th [[failures]] event (N = their
