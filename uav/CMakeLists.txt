@@ -1,5 +1,5 @@
 # The swarm library: Eigen only, no SUMO.
-file(GLOB uav_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE uav_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(uav STATIC ${uav_sources})
 add_library(uavcosim::uav ALIAS uav)
 target_include_directories(uav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

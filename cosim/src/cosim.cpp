@@ -393,8 +393,8 @@ class SwarmSide {
   // may never find them. Said once, when the first users are there, with the way out.
   void warn_if_out_of_reach(const uav::Users& users, double now_s) {
     checked_reach_ = true;
-    if (swarm_.association().unserved_out_of_range < users.size() || scenario_.swarm.control.seek_speed_mps > 0.0 ||
-        scenario_.swarm.control.mode != uav::ControlMode::qos)
+    if (swarm_.association().unserved_out_of_range < users.size() || scenario_.swarm.qos.seek_speed_mps > 0.0 ||
+        scenario_.swarm.control.mode != "qos")
       return;
     const std::string text = fmt::format(
         "at t = {:.1f} s no UAV is within range (uav.comm_range_m = {:g} m) of any of the {} users: the paper's "

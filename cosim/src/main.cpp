@@ -7,6 +7,7 @@
 #include "cosim/plot_command.h"
 #include "cosim/scenario.h"
 #include "cosim/sweep_commands.h"
+#include "uav/controller_registry.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
   run->add_option("scenario", scenario_path, "Scenario file (TOML)")->required();
   run->add_option("--out", out_dir, "Output folder (created; earlier outputs in it are replaced)")->required();
   run->add_option("--set", overrides, "Override a scenario key: section.key=value (repeatable)");
-  run->add_option("--mode", mode, "Shorthand for --set control.mode=MODE")->check(CLI::IsMember({"qos", "flocking", "static", "kmeans"}));
+  run->add_option("--mode", mode, "Shorthand for --set control.mode=MODE (" + uav::known_controller_names() + ")");
   run->add_flag("--quiet", quiet, "No progress line and no summary table");
   bool gui = false;
   cosim::GuiOptions gui_options;
@@ -174,12 +175,20 @@ int main(int argc, char** argv) {
 
   try {
     if (*keys) {
-      std::string section;
+      std::string section, controller;
       for (const cosim::ScenarioKey& k : cosim::scenario_keys()) {
-        if (k.section != section) {
+        if (k.section != section || k.controller != controller) {
           section = k.section;
-          fmt::print("\n### [{}]\n\n| key | unit | default | meaning, valid range |\n|---|---|---|---|\n",
-                     section == "failures" ? "[failures]" : section);
+          controller = k.controller;
+          const std::string heading = section == "failures" ? "[failures]" : section;
+          if (controller.empty() || section != "control")
+            fmt::print("\n### [{}]\n\n", heading);
+          else
+            fmt::print("\n### [control], keys of mode = \"{}\"\n\n", controller);
+          if (!controller.empty())
+            if (const uav::ControllerInfo* info = uav::find_controller(controller))
+              fmt::print("{}\n\n", info->description);
+          fmt::print("| key | unit | default | meaning, valid range |\n|---|---|---|---|\n");
         }
         fmt::print("| `{}` | {} | `{}` | {} |\n", k.key, k.unit, k.default_value, k.description);
       }

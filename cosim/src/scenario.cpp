@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "uav/controller_registry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -140,6 +142,65 @@ UserSource::Kind parse_user_source(const std::string& text) {
                               "\": must be \"sumo\" (the persons of [sumo] config) or \"static\" (the fixed users of [users] file)");
 }
 
+// A controller's key: a built-in one's, flat in [control] and bound to its field of the swarm's
+// parameters; any other's, under [control.<name>] and kept in ControlParams::options. The value is read
+// by the key's declared type and checked against its range and choices.
+uav::OptionValue option_value(const toml::node& n, const uav::ControllerKey& key, const Scenario& s,
+                              const std::string& w, const std::string& section) {
+  switch (key.type) {
+    case uav::KeyType::real: return read_real(n, w, section, key.name);
+    case uav::KeyType::integer: return read_integer(n, w, section, key.name);
+    case uav::KeyType::boolean: return read_bool(n, w, section, key.name);
+    case uav::KeyType::text: return read_text(n, w, section, key.name);
+    case uav::KeyType::path: {
+      // Relative to the scenario file's folder, as every path of a scenario.
+      const std::filesystem::path path = read_text(n, w, section, key.name);
+      return std::filesystem::absolute(path.is_relative() ? s.file.parent_path() / path : path).lexically_normal().string();
+    }
+    case uav::KeyType::table: {
+      const toml::table* table = n.as_table();
+      if (!table) fail_at(w, section, key.name, "must be a table");
+      std::ostringstream text;
+      text << toml::json_formatter{*table};
+      return text.str();
+    }
+  }
+  fail_at(w, section, key.name, "has a type this version cannot read");
+}
+
+json option_json(const uav::OptionValue& v, uav::KeyType type) {
+  if (const bool* b = std::get_if<bool>(&v)) return *b;
+  if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return *i;
+  if (const double* d = std::get_if<double>(&v)) return *d;
+  if (type == uav::KeyType::table) return json::parse(std::get<std::string>(v));
+  return std::get<std::string>(v);
+}
+
+Binding controller_binding(const uav::ControllerInfo& info, const uav::ControllerKey& key) {
+  const std::string section = info.builtin ? "control" : "control." + info.name;
+  const std::string qualified = section + "." + key.name;
+  ScenarioKey doc{section, key.name, key.unit, "", key.description, info.name};
+  const std::string name = info.name;
+  const uav::ControllerKey* k = &key;  // the registry's, which outlives every binding
+  return {doc,
+          [=](Scenario& s, const toml::node& n, const std::string& w) {
+            try {
+              const uav::OptionValue v = k->checked(option_value(n, *k, s, w, section), qualified);
+              if (k->set) k->set(s.swarm, v);
+              else s.swarm.control.options[name][k->name] = v;
+            } catch (const std::invalid_argument& e) {
+              throw ScenarioError(w + ": " + e.what());
+            }
+          },
+          [=](const Scenario& s) {
+            if (k->get) return option_json(k->get(s.swarm), k->type);
+            const auto c = s.swarm.control.options.find(name);
+            if (c != s.swarm.control.options.end())
+              if (const auto it = c->second.find(k->name); it != c->second.end()) return option_json(it->second, k->type);
+            return option_json(k->default_value, k->type);
+          }};
+}
+
 const std::vector<Binding>& bindings() {
   static const std::vector<Binding> all = [] {
     std::vector<Binding> b;
@@ -255,10 +316,10 @@ const std::vector<Binding>& bindings() {
     b.push_back(real("qos", "regular_target_mbps", "Mbps", "Target of regular users without a qos.target_mbps vType param (or target_mbps in a users file), > 0.",
                      [](Scenario& s) -> double& { return s.qos.regular_target_mbps; }));
     // [control]
-    b.push_back(choice("control", "mode", "\"qos\" (the paper), \"flocking\" (Olfati-Saber toward the users' centroid, no QoS term, no channel switching), \"static\", or \"kmeans\" (the centralised reference: capacity-aware clusters of all users, re-planned every replan_interval_s, docs/model.md).",
-                       [](Scenario& s) -> uav::ControlMode& { return s.swarm.control.mode; },
-                       [](const std::string& t) { return uav::parse_control_mode(t); },
-                       [](uav::ControlMode m) { return uav::to_string(m); }));
+    b.push_back({{"control", "mode", "-", "",
+                  "The controller that flies the swarm, by its registered name: \"qos\" (the paper), \"flocking\" (Olfati-Saber toward the users' centroid, no QoS term, no channel switching), \"static\", \"kmeans\" (the centralised reference, docs/model.md), or a user's (docs/controllers.md). Each controller's own keys follow."},
+                 [](Scenario& s, const toml::node& n, const std::string& w) { s.swarm.control.mode = read_text(n, w, "control", "mode"); },
+                 [](const Scenario& s) { return json(s.swarm.control.mode); }});
     b.push_back(choice("control", "reading",
                        "\"paper\" (every choice below as the paper prints it) or \"robust\" (the project's recommended departures, docs/model.md). Read first: the individual choice keys below override it.",
                        [](Scenario& s) -> uav::Reading& { return s.swarm.control.reading; },
@@ -270,61 +331,12 @@ const std::vector<Binding>& bindings() {
     b.push_back(real("control", "bump_h", "-", "Bump function plateau h of Φ and the velocity consensus, (0, 1).", [](Scenario& s) -> double& { return s.swarm.control.bump_h; }));
     b.push_back(real("control", "c1", "m/s²", "Repulsion gain of users below target that a UAV does not serve (qos); γ position gain (flocking), >= 0.",
                      [](Scenario& s) -> double& { return s.swarm.control.c1; }));
-    b.push_back(real("control", "c2_regular", "-", "c2 of a connected regular user: the factor on α_0(C/(βρ))·φ(ρ − C) (attraction = \"qos\"), or the attraction in m/s² (\"constant\"), >= 0.",
-                     [](Scenario& s) -> double& { return s.swarm.control.c2_regular; }));
-    b.push_back(real("control", "c2_premium_factor", "-", "c2(premium) = factor × c2_regular, >= 0.",
-                     [](Scenario& s) -> double& { return s.swarm.control.c2_premium_factor; }));
-    b.push_back(real("control", "beta", "-", "β of α_0(C/(βρ)) in the attraction: a user served at βρ or more no longer attracts, >= 1.",
-                     [](Scenario& s) -> double& { return s.swarm.control.beta; }));
-    b.push_back(choice("control", "attraction",
-                       "Coefficient of a connected user's pull: \"qos\" (c2·α_0(C/(βρ))·φ(ρ − C), the paper) or \"constant\" (c2).",
-                       [](Scenario& s) -> uav::AttractionWeight& { return s.swarm.control.attraction; },
-                       [](const std::string& t) { return uav::parse_attraction_weight(t); },
-                       [](uav::AttractionWeight w) { return uav::to_string(w); }));
-    b.push_back(choice("control", "repulsion",
-                       "Coefficient of a push from a user below target: \"deficit\" (c1·((ρ − C)/ρ)^+, the paper) or \"constant\" (c1).",
-                       [](Scenario& s) -> uav::RepulsionWeight& { return s.swarm.control.repulsion; },
-                       [](const std::string& t) { return uav::parse_repulsion_weight(t); },
-                       [](uav::RepulsionWeight w) { return uav::to_string(w); }));
-    b.push_back(choice("control", "repulsion_set",
-                       "Who pushes a UAV: \"unconnected\" (every user below target within range not connected to it, the paper) or \"co_channel\" (only users served by another UAV on its channel).",
-                       [](Scenario& s) -> uav::RepulsionSet& { return s.swarm.control.repulsion_set; },
-                       [](const std::string& t) { return uav::parse_repulsion_set(t); },
-                       [](uav::RepulsionSet r) { return uav::to_string(r); }));
-    b.push_back(choice("control", "over_capacity_reading",
-                       "Whose load the over-capacity ramp a·(1 − α_0(‖(|M| − N^max)^+‖_σ/‖N^max‖_σ)) reads: \"equation\" (the UAV's own |M_i|, as printed) or \"text\" (the neighbour's: approach a neighbour that is over capacity).",
-                       [](Scenario& s) -> uav::OverCapacityReading& { return s.swarm.control.over_capacity; },
-                       [](const std::string& t) { return uav::parse_over_capacity_reading(t); },
-                       [](uav::OverCapacityReading r) { return uav::to_string(r); }));
-    b.push_back(choice("control", "user_terms", "\"sum\" (the paper's sums) or \"mean\" (divided by the number of users in them) over the users of h_i.",
-                       [](Scenario& s) -> uav::UserTermWeighting& { return s.swarm.control.user_terms; },
-                       [](const std::string& t) { return uav::parse_user_term_weighting(t); },
-                       [](uav::UserTermWeighting w) { return uav::to_string(w); }));
-    b.push_back(choice("control", "user_gradient",
-                       "s(z) of the user terms: \"sigma_epsilon\" (the σ-norm gradient, bounded by 1/sqrt(ε), the paper) or \"sigma1\" (z/sqrt(1+|z|²), bounded by 1).",
-                       [](Scenario& s) -> uav::UserGradient& { return s.swarm.control.user_gradient; },
-                       [](const std::string& t) { return uav::parse_user_gradient(t); },
-                       [](uav::UserGradient g) { return uav::to_string(g); }));
-    b.push_back(flag("control", "attract_unserved", "Unserved users pull their nearest eligible UAV with spare capacity (our addition; the paper: false).",
-                     [](Scenario& s) -> bool& { return s.swarm.control.attract_unserved; }));
-    b.push_back(real("control", "velocity_damping_per_s", "1/s", "Velocity damping k_d of qos mode (our addition; the paper: 0), >= 0.",
-                     [](Scenario& s) -> double& { return s.swarm.control.velocity_damping_per_s; }));
-    b.push_back(real("control", "gamma_velocity_gain_per_s", "1/s", "Velocity gain of flocking mode's γ-navigation to the crowd, >= 0.",
-                     [](Scenario& s) -> double& { return s.swarm.control.gamma_velocity_gain_per_s; }));
     b.push_back(real("control", "separation_barrier_mps2", "m/s²",
                      "k_s of the separation barrier below min_separation_m (our addition; the paper: 0), >= 0.",
                      [](Scenario& s) -> double& { return s.swarm.control.separation_barrier_mps2; }));
     b.push_back(real("control", "lattice_range_m", "m",
                      "Interaction range of the lattice and velocity consensus, 0 or > min_separation_m; 0 = uav.comm_range_m (the paper). Olfati-Saber's lattices use about 1.2 × d.",
                      [](Scenario& s) -> double& { return s.swarm.control.lattice_range_m; }));
-    b.push_back(real("control", "seek_speed_mps", "m/s",
-                     "A UAV that serves nobody flies toward the nearest unserved user it could serve, at up to this speed (our addition; the paper: 0 = off), [0, 200].",
-                     [](Scenario& s) -> double& { return s.swarm.control.seek_speed_mps; }));
-    b.push_back(real("control", "seek_gain_per_s", "1/s", "How fast a seeking UAV takes up its seek velocity, (0, 100].",
-                     [](Scenario& s) -> double& { return s.swarm.control.seek_gain_per_s; }));
-    b.push_back(real("control", "replan_interval_s", "s",
-                     "kmeans mode: time between re-plans of the clusters, the UAVs' targets and channels (a failure re-plans at once), (0, 1e6].",
-                     [](Scenario& s) -> double& { return s.swarm.control.replan_interval_s; }));
     b.push_back(real("control", "switch_interval_s", "s", "τ of Algorithm 1: the window of each premium user's mean rate (per_user), or the time without improvement before a switch (per_uav), (0, 1e6].",
                      [](Scenario& s) -> double& { return s.swarm.channel_switching.switch_interval_s; }));
     b.push_back(choice("control", "switch_clock",
@@ -337,6 +349,9 @@ const std::vector<Binding>& bindings() {
     b.push_back(flag("control", "release_idle_channels",
                      "A UAV on a private channel that has served no premium user for switch_interval_s returns to channel 0 (our option; the paper keeps it there: false).",
                      [](Scenario& s) -> bool& { return s.swarm.channel_switching.release_idle_channels; }));
+    // Each registered controller's own keys, as it declares them (controller_registry.h).
+    for (const uav::ControllerInfo* info : uav::registered_controllers())
+      for (const uav::ControllerKey& key : info->keys) b.push_back(controller_binding(*info, key));
     return b;
   }();
   return all;
@@ -653,6 +668,12 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       failure_overrides.push_back(parse_failure_override(parsed.key, value, parsed.where));
       continue;
     }
+    // control.<name>.<key>: a key of a controller that keeps its keys in [control.<name>].
+    if (parsed.section == "control" && parsed.key.find('.') != std::string::npos) {
+      const auto last = parsed.key.rfind('.');
+      parsed.section = "control." + parsed.key.substr(0, last);
+      parsed.key = parsed.key.substr(last + 1);
+    }
     if (!find_binding(parsed.section, parsed.key))
       throw ScenarioError(parsed.where + ": [" + parsed.section + "] " + parsed.key + " is not a known key" +
                           (known_keys_of(parsed.section).empty() ? std::string(" (no such section)")
@@ -697,8 +718,21 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
                           "] is not a known section (known: users, sumo, run, uav, radio, qos, control, failures, crowd)");
     for (const auto& [key_name, value] : *table) {
       const std::string key(key_name.str());
-      const Binding* binding = find_binding(section, key);
       const std::string w = where_of(file, value);
+      // [control.<name>]: the keys of a controller that keeps its own (controller_registry.h).
+      if (section == "control" && value.is_table() && !known_keys_of("control." + key).empty()) {
+        for (const auto& [inner_name, inner] : *value.as_table()) {
+          const std::string inner_key(inner_name.str()), iw = where_of(file, inner);
+          const Binding* inner_binding = find_binding("control." + key, inner_key);
+          if (!inner_binding)
+            fail_at(iw, "control." + key, inner_key, "is not a key of controller \"" + key + "\" (its keys: " +
+                                                         known_keys_of("control." + key) + ")");
+          inner_binding->read(s, inner, iw);
+          where["control." + key + "." + inner_key] = iw;
+        }
+        continue;
+      }
+      const Binding* binding = find_binding(section, key);
       if (!binding) fail_at(w, section, key, "is not a known key (known: " + known_keys_of(section) + ")");
       binding->read(s, value, w);
       where[section + "." + key] = w;

@@ -3,6 +3,8 @@
 #include "check.h"
 
 #include <chrono>
+#include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -13,31 +15,54 @@ void SwarmParams::validate() const {
   dynamics.validate();
   radio.validate();
   control.validate();
+  qos.validate();
+  flocking.validate();
+  kmeans.validate();
   channel_switching.validate();
   if (control.lattice_range_m > 0.0 && control.lattice_range_m <= fleet.min_separation_m)
     detail::fail_param("control.lattice_range_m", control.lattice_range_m,
                        "must be 0 (the communication range) or > uav.min_separation_m = " +
                            std::to_string(fleet.min_separation_m));
   if (threads < 0 || threads > 256) detail::fail_param("run.threads", threads, "must be an integer in [0, 256]");
+  if (!find_controller(control.mode))
+    throw std::invalid_argument("control.mode = \"" + control.mode + "\": not a known controller (known: " +
+                                known_controller_names() + ")");
+  // Every controller's own keys, the selected one's and any other's (a sweep mixes modes).
+  for (const auto& [name, values] : control.options) {
+    const ControllerInfo* info = find_controller(name);
+    if (!info)
+      throw std::invalid_argument("control." + name + ": not a known controller (known: " + known_controller_names() + ")");
+    for (const auto& [key, value] : values) {
+      const ControllerKey* declared = find_key(*info, key);
+      std::string known;
+      for (const ControllerKey& k : info->keys) known += (known.empty() ? "" : ", ") + k.name;
+      if (!declared)
+        throw std::invalid_argument("control." + name + "." + key + ": not a key of controller \"" + name +
+                                    "\" (its keys: " + (known.empty() ? "none" : known) + ")");
+      (void)declared->checked(value, "control." + name + "." + key);
+    }
+  }
 }
 
 void apply_reading(Reading reading, SwarmParams& params) {
   ControlParams& c = params.control;
+  QosParams& q = params.qos;
   ChannelSwitchParams& cs = params.channel_switching;
   const ControlParams paper_control;
+  const QosParams paper_qos;
   const ChannelSwitchParams paper_switching;
   c.reading = reading;
-  c.attraction = paper_control.attraction;
-  c.repulsion = paper_control.repulsion;
-  c.repulsion_set = paper_control.repulsion_set;
-  c.over_capacity = paper_control.over_capacity;
-  c.user_terms = paper_control.user_terms;
-  c.user_gradient = paper_control.user_gradient;
-  c.attract_unserved = paper_control.attract_unserved;
-  c.velocity_damping_per_s = paper_control.velocity_damping_per_s;
   c.separation_barrier_mps2 = paper_control.separation_barrier_mps2;
   c.lattice_range_m = paper_control.lattice_range_m;
-  c.seek_speed_mps = paper_control.seek_speed_mps;
+  q.attraction = paper_qos.attraction;
+  q.repulsion = paper_qos.repulsion;
+  q.repulsion_set = paper_qos.repulsion_set;
+  q.over_capacity = paper_qos.over_capacity;
+  q.user_terms = paper_qos.user_terms;
+  q.user_gradient = paper_qos.user_gradient;
+  q.attract_unserved = paper_qos.attract_unserved;
+  q.velocity_damping_per_s = paper_qos.velocity_damping_per_s;
+  q.seek_speed_mps = paper_qos.seek_speed_mps;
   cs.clock = paper_switching.clock;
   cs.release_idle_channels = paper_switching.release_idle_channels;
   params.fleet.overflow_to_next_uav = FleetParams{}.overflow_to_next_uav;
@@ -45,14 +70,14 @@ void apply_reading(Reading reading, SwarmParams& params) {
   // robust: each departure's reason and measured effect is in docs/model.md ("The robust reading").
   // robust keeps the paper's repulsion weight, σ_ε, Algorithm 1's per-user clock and attracts only
   // connected users (attract_unserved measured no effect once seek and overflow are on).
-  c.attraction = AttractionWeight::constant;
-  c.repulsion_set = RepulsionSet::co_channel;
-  c.over_capacity = OverCapacityReading::neighbour_text;
-  c.user_terms = UserTermWeighting::mean;
-  c.velocity_damping_per_s = 1.0;
+  q.attraction = AttractionWeight::constant;
+  q.repulsion_set = RepulsionSet::co_channel;
+  q.over_capacity = OverCapacityReading::neighbour_text;
+  q.user_terms = UserTermWeighting::mean;
+  q.velocity_damping_per_s = 1.0;
   c.separation_barrier_mps2 = 5.0;
   c.lattice_range_m = 120.0;
-  c.seek_speed_mps = 12.0;
+  q.seek_speed_mps = 12.0;
   cs.release_idle_channels = true;
   params.fleet.overflow_to_next_uav = true;
 }
@@ -81,12 +106,19 @@ SwarmParams validated(SwarmParams params) {
 
 }  // namespace
 
-Swarm::Swarm(SwarmParams params, SwarmState initial)
+Swarm::Swarm(SwarmParams params, SwarmState initial) : Swarm(std::move(params), std::move(initial), nullptr) {}
+
+Swarm::Swarm(SwarmParams params, SwarmState initial, std::unique_ptr<Controller> controller)
     : params_(validated(std::move(params))),
       state_(std::move(initial)),
       power_(params_.radio, params_.fleet.altitude_m),
-      switcher_(state_.size(), params_.channel_switching) {
+      controller_(controller ? std::move(controller) : make_controller(params_, state_.size())) {
   state_.validate(params_.radio.channels);
+}
+
+ControlView Swarm::view() const {
+  return {now_s_, users_time_s_, *users_, state_, association_, qos_, params_.fleet, params_.dynamics,
+          params_.radio, params_.threads};
 }
 
 void Swarm::evaluate(const Users& users, double now_s, double users_time_s) {
@@ -101,23 +133,33 @@ void Swarm::evaluate(const Users& users, double now_s, double users_time_s) {
   compute_rates(users, state_, association_, params_.radio, power_, qos_, params_.threads);
   last_times_.rates_s = seconds_since(start);
 
+  users_ = &users;
+  now_s_ = now_s;
+  users_time_s_ = users_time_s;
   start = Clock::now();
   last_switches_.clear();
   // Decided now from the QoS at t, applied in advance(): the state at t stays the one the rates were
   // computed from (outputs recorded between the two calls agree with themselves).
-  if (params_.control.mode == ControlMode::qos)
-    last_switches_ = switcher_.decide(now_s, users, association_, qos_, params_.radio.channels, state_);
-  if (params_.control.mode == ControlMode::kmeans) replan_if_due(users, now_s);
+  controller_->choose_channels(view(), last_switches_);
+  check_switches();
   last_times_.channel_switching_s = seconds_since(start);
+}
 
-  // The crowd's velocity (γ reference of flocking) from the centroid's motion between crowd updates.
-  if (users.size() > 0 && !(last_centroid_m_ && users_time_s <= last_centroid_time_s_)) {
-    const Eigen::Vector2d centroid = users.positions_m.rowwise().mean();
-    if (last_centroid_m_) crowd_velocity_mps_ = (centroid - *last_centroid_m_) / (users_time_s - last_centroid_time_s_);
-    last_centroid_m_ = centroid;
-    last_centroid_time_s_ = users_time_s;
+// A controller is someone else's code: what it hands back is checked always, not only in debug builds.
+void Swarm::check_switches() const {
+  for (const ChannelSwitch& cs : last_switches_) {
+    if (cs.uav < 0 || cs.uav >= state_.size())
+      throw std::runtime_error("controller \"" + params_.control.mode + "\" asked to switch UAV " +
+                               std::to_string(cs.uav) + ", which does not exist (UAVs 0-" +
+                               std::to_string(state_.size() - 1) + ")");
+    if (!state_.alive[static_cast<std::size_t>(cs.uav)])
+      throw std::runtime_error("controller \"" + params_.control.mode + "\" asked to switch UAV " +
+                               std::to_string(cs.uav) + ", which has failed");
+    if (cs.to_channel < 0 || cs.to_channel >= params_.radio.channels)
+      throw std::runtime_error("controller \"" + params_.control.mode + "\" asked to switch UAV " +
+                               std::to_string(cs.uav) + " to channel " + std::to_string(cs.to_channel) +
+                               ", outside [0, radio.channels = " + std::to_string(params_.radio.channels) + ")");
   }
-  users_ = &users;
 }
 
 void Swarm::advance(double dt_s) {
@@ -125,9 +167,22 @@ void Swarm::advance(double dt_s) {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s)) throw std::invalid_argument("Swarm::advance: dt_s must be > 0");
   auto start = Clock::now();
   // Every input from the state frozen at the last evaluate(); integration only after all are known.
-  compute_controls({*users_, state_, association_, qos_, crowd_velocity_mps_,
-                    placement_ ? &placement_->targets_m : nullptr, params_.dynamics},
-                   params_.fleet, params_.control, terms_, params_.threads);
+  const int m = state_.size();
+  terms_.reset(m);
+  controller_->control(view(), terms_);
+  if (terms_.total.rows() != 2 || terms_.total.cols() != m)
+    throw std::runtime_error("controller \"" + params_.control.mode + "\" returned a control input of " +
+                             std::to_string(terms_.total.rows()) + " x " + std::to_string(terms_.total.cols()) +
+                             ", not 2 x " + std::to_string(m) + " (one column per UAV)");
+  for (int i = 0; i < m; ++i) {
+    if (!state_.alive[static_cast<std::size_t>(i)]) {
+      terms_.total.col(i).setZero();
+      continue;
+    }
+    if (!terms_.total.col(i).allFinite())
+      throw std::runtime_error("controller \"" + params_.control.mode + "\" returned a non-finite control input for UAV " +
+                               std::to_string(i) + " at t = " + std::to_string(now_s_) + " s");
+  }
   last_times_.control_s = seconds_since(start);
 
   apply_switches(last_switches_, state_);
@@ -137,23 +192,6 @@ void Swarm::advance(double dt_s) {
   last_times_.integrate_s = seconds_since(start);
   total_times_ += last_times_;
   users_ = nullptr;
-}
-
-// The kmeans reference re-plans every replan_interval_s, and at once when UAVs have failed since the
-// last plan (an operator reacts to a lost UAV); the new channels are switches like Algorithm 1's.
-void Swarm::replan_if_due(const Users& users, double now_s) {
-  if (users.size() == 0) return;
-  const int alive = state_.alive_count();
-  // 1e-9 s: times are sums of steps in floating point.
-  if (placement_ && now_s < next_replan_s_ - 1e-9 && alive == placement_alive_) return;
-  placement_ = plan_kmeans(users, state_, params_.fleet, params_.radio.channels);
-  next_replan_s_ = now_s + params_.control.replan_interval_s;
-  placement_alive_ = alive;
-  for (int i = 0; i < state_.size(); ++i) {
-    const int to = placement_->channels[static_cast<std::size_t>(i)];
-    if (to != state_.channels[static_cast<std::size_t>(i)])
-      last_switches_.push_back({i, state_.channels[static_cast<std::size_t>(i)], to, now_s});
-  }
 }
 
 void Swarm::fail(const std::vector<int>& uav_ids) {

@@ -97,6 +97,9 @@ struct ScenarioKey {
   std::string unit;     ///< e.g. "dBm", "-" for none.
   std::string default_value;
   std::string description;  ///< Meaning and valid range.
+  /// The controller whose own key this is ("qos", "kmeans", a user's …); empty for keys every controller
+  /// shares. A built-in controller's keys are in section "control", any other's in "control.<name>".
+  std::string controller = {};
 };
 
 /// Every key a scenario file may contain, in documentation order.

@@ -1,0 +1,52 @@
+#pragma once
+/// @file control_params.h
+/// The `[control]` section: which controller flies the swarm, the reading its model choices start from,
+/// the gains shared by several controllers, and the values given for any controller's own keys.
+///
+/// A controller's own keys are declared by the controller (controller_registry.h): the built-in ones are
+/// spelt flat in `[control]` (`control.attraction`), as they always were; any other controller's live
+/// under `[control.<name>]` and are kept here, in `options`, for its factory to read.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace uav {
+
+/// A named set of the model's choices: the paper as printed, or the project's recommended departures.
+enum class Reading { paper, robust };
+Reading parse_reading(std::string_view text);  ///< "paper" | "robust"
+const char* to_string(Reading reading);
+
+/// The value of one controller key: a boolean, an integer, a real or a text (also paths, resolved by
+/// the scenario loader, and tables, carried as JSON text).
+using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
+
+/// Shared controller parameters. Defaults: Table 1 and the paper's printed equations (Reading::paper).
+/// Every field: unit, valid range.
+struct ControlParams {
+  std::string mode = "qos";         ///< The controller's registered name (controller_registry.h): "qos" (the
+                                    ///< paper), "flocking" (its baseline), "static", "kmeans", or a user's.
+  Reading reading = Reading::paper;  ///< The preset the model choices started from (recorded; see
+                                     ///< apply_reading in swarm.h). Changing it alone changes nothing.
+  double epsilon = 0.1;   ///< ε of the σ-norm [1/m], (0, 1].
+  double a = 5.0;         ///< a of φ, also the over-capacity ramp's gain [m/s²], > 0, a ≤ b.
+  double b = 5.0;         ///< b of φ [m/s²], ≥ a.
+  double bump_h = 0.2;    ///< h of the bump α_h of Φ and g_i [-], (0, 1).
+  double c1 = 6.0;        ///< Repulsion gain of R_i (qos) / γ position gain (flocking) [m/s²], ≥ 0.
+  double separation_barrier_mps2 = 0.0;  ///< k_s of the lattice's barrier below d [m/s²], ≥ 0; 0 = none
+                                         ///< (the paper's lattice alone).
+  double lattice_range_m = 0.0;  ///< r of N_i, α_h and g_i [m], [0, 1e5]; 0 = the communication range
+                                 ///< (the paper). Olfati-Saber's lattices use ≈ 1.2·d.
+  /// The values given for controllers' own keys that are not fields of a built-in controller's
+  /// parameters: controller name → key → value ([control.<name>] of the scenario). Values are checked
+  /// against the keys' declarations by SwarmParams::validate; undeclared keys are refused there.
+  std::map<std::string, std::map<std::string, OptionValue>> options;
+
+  /// Throws std::invalid_argument naming the field ("control.<field>").
+  void validate() const;
+};
+
+}  // namespace uav

@@ -1,0 +1,31 @@
+#include "uav/control_params.h"
+
+#include "check.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace uav {
+
+Reading parse_reading(std::string_view text) {
+  if (text == "paper") return Reading::paper;
+  if (text == "robust") return Reading::robust;
+  throw std::invalid_argument("control.reading = \"" + std::string(text) +
+                              "\": must be \"paper\" (the printed equations) or \"robust\" (the project's departures)");
+}
+
+const char* to_string(Reading reading) { return reading == Reading::paper ? "paper" : "robust"; }
+
+void ControlParams::validate() const {
+  using namespace detail;
+  check_range("control.epsilon", epsilon, 0.0, 1.0, true);
+  check_positive("control.a", a);
+  check_positive("control.b", b);
+  if (a > b) fail_param("control.a", a, "must be <= control.b = " + std::to_string(b) + " (φ must be repulsive below d)");
+  check_range("control.bump_h", bump_h, 0.0, 0.999999, true);
+  check_range("control.c1", c1, 0.0, 1e6);
+  check_range("control.separation_barrier_mps2", separation_barrier_mps2, 0.0, 1e6);
+  check_range("control.lattice_range_m", lattice_range_m, 0.0, 1e5);
+}
+
+}  // namespace uav

@@ -1,0 +1,223 @@
+#include "uav/controllers/qos.h"
+
+#include "../check.h"
+#include "../parallel.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace uav {
+
+UserTermWeighting parse_user_term_weighting(std::string_view text) {
+  if (text == "sum") return UserTermWeighting::sum;
+  if (text == "mean") return UserTermWeighting::mean;
+  throw std::invalid_argument("control.user_terms = \"" + std::string(text) + "\": must be \"sum\" or \"mean\"");
+}
+
+const char* to_string(UserTermWeighting weighting) {
+  return weighting == UserTermWeighting::mean ? "mean" : "sum";
+}
+
+UserGradient parse_user_gradient(std::string_view text) {
+  if (text == "sigma_epsilon") return UserGradient::sigma_epsilon;
+  if (text == "sigma1") return UserGradient::sigma1;
+  throw std::invalid_argument("control.user_gradient = \"" + std::string(text) + "\": must be \"sigma_epsilon\" or \"sigma1\"");
+}
+
+const char* to_string(UserGradient gradient) {
+  return gradient == UserGradient::sigma1 ? "sigma1" : "sigma_epsilon";
+}
+
+AttractionWeight parse_attraction_weight(std::string_view text) {
+  if (text == "qos") return AttractionWeight::qos;
+  if (text == "constant") return AttractionWeight::constant;
+  throw std::invalid_argument("control.attraction = \"" + std::string(text) +
+                              "\": must be \"qos\" (c2·α_0(C/(βρ))·φ(ρ − C), the paper) or \"constant\" (c2)");
+}
+
+const char* to_string(AttractionWeight weight) { return weight == AttractionWeight::qos ? "qos" : "constant"; }
+
+RepulsionWeight parse_repulsion_weight(std::string_view text) {
+  if (text == "deficit") return RepulsionWeight::deficit;
+  if (text == "constant") return RepulsionWeight::constant;
+  throw std::invalid_argument("control.repulsion = \"" + std::string(text) +
+                              "\": must be \"deficit\" (c1·((ρ − C)/ρ)^+, the paper) or \"constant\" (c1)");
+}
+
+const char* to_string(RepulsionWeight weight) { return weight == RepulsionWeight::deficit ? "deficit" : "constant"; }
+
+RepulsionSet parse_repulsion_set(std::string_view text) {
+  if (text == "unconnected") return RepulsionSet::unconnected_in_range;
+  if (text == "co_channel") return RepulsionSet::co_channel;
+  throw std::invalid_argument("control.repulsion_set = \"" + std::string(text) +
+                              "\": must be \"unconnected\" (every user in range not connected to the UAV, the paper) "
+                              "or \"co_channel\" (users served by another UAV on its channel)");
+}
+
+const char* to_string(RepulsionSet set) { return set == RepulsionSet::co_channel ? "co_channel" : "unconnected"; }
+
+void QosParams::validate() const {
+  using namespace detail;
+  check_range("control.c2_regular", c2_regular, 0.0, 1e6);
+  check_range("control.c2_premium_factor", c2_premium_factor, 0.0, 1e6);
+  check_range("control.beta", beta, 1.0, 1e6);
+  check_range("control.velocity_damping_per_s", velocity_damping_per_s, 0.0, 1e6);
+  check_range("control.seek_speed_mps", seek_speed_mps, 0.0, 200.0);
+  check_range("control.seek_gain_per_s", seek_gain_per_s, 0.0, 100.0, true);
+}
+
+double attraction_factor(double rate_mbps, double target_mbps, double beta, const ControlParams& control) {
+  return bump(rate_mbps / (beta * target_mbps), 0.0) * phi(target_mbps - rate_mbps, control.a, control.b);
+}
+
+double repulsion_deficit(double rate_mbps, double target_mbps) {
+  return std::max((target_mbps - rate_mbps) / target_mbps, 0.0);
+}
+
+namespace {
+
+// The nearest user that `uav` could serve (premium users on any channel, regular ones on channel 0 only)
+// and that nobody serves, or -1.
+int nearest_unserved_user(const ControlView& in, int uav) {
+  const Eigen::Vector2d q = in.state.positions_m.col(uav);
+  const bool private_channel = in.state.channels[static_cast<std::size_t>(uav)] != 0;
+  int best_user = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < in.users.size(); ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    if (in.association.serving_uav[u] >= 0) continue;
+    if (private_channel && in.users.classes[u] != UserClass::premium) continue;
+    const double d2 = (in.users.positions_m.col(k) - q).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      best_user = k;
+    }
+  }
+  return best_user;
+}
+
+}  // namespace
+
+void QosController::incentive(const ControlView& in, ControlTerms& out) const {
+  const FleetParams& fleet = in.fleet;
+  const ControlParams& control = control_;
+  const QosParams& qos = qos_;
+  const int threads = in.threads;
+  const SwarmState& s = in.state;
+  const Users& users = in.users;
+  const int m = s.size();
+  const int n = users.size();
+  const double range_sq = fleet.comm_range_m * fleet.comm_range_m - fleet.altitude_m * fleet.altitude_m;
+  const double c2_premium = qos.c2_regular * qos.c2_premium_factor;
+  const double eps = qos.user_gradient == UserGradient::sigma1 ? 1.0 : control.epsilon;  // σ1 = σ_ε at ε = 1
+  const bool co_channel = qos.repulsion_set == RepulsionSet::co_channel;
+
+  // Alive UAVs, all of them and grouped by channel (a held-back user pushes only the UAVs on its serving
+  // channel with the co_channel set), and the alive UAVs with spare capacity, for unserved users to pull.
+  std::vector<int> alive;
+  std::vector<std::vector<int>> on_channel;
+  std::vector<int> spare;
+  for (int i = 0; i < m; ++i) {
+    if (!s.alive[static_cast<std::size_t>(i)]) continue;
+    alive.push_back(i);
+    const auto c = static_cast<std::size_t>(s.channels[static_cast<std::size_t>(i)]);
+    if (on_channel.size() <= c) on_channel.resize(c + 1);
+    on_channel[c].push_back(i);
+    if (in.association.served[static_cast<std::size_t>(i)] < fleet.capacity) spare.push_back(i);
+  }
+
+  // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent).
+  struct Partial {
+    Eigen::Matrix2Xd pull;
+    std::vector<int> count;
+  };
+  std::vector<Partial> partials(static_cast<std::size_t>(detail::chunk_count(n)));
+  detail::for_each_chunk(n, threads, [&](int chunk, int begin, int end) {
+    Partial& p = partials[static_cast<std::size_t>(chunk)];
+    p.pull = Eigen::Matrix2Xd::Zero(2, m);
+    p.count.assign(static_cast<std::size_t>(m), 0);
+    for (int k = begin; k < end; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      const Eigen::Vector2d x = users.positions_m.col(k);
+      const bool premium = users.classes[u] == UserClass::premium;
+      const double rate_mbps = in.qos.rate_mbps[u];
+      const double target_mbps = users.target_rate_mbps[u];
+      const int serving = in.association.serving_uav[u];
+      // A_i: the users i serves (and, with attract_unserved, the unserved ones whose nearest eligible
+      // UAV with room is i).
+      int attractor = serving;
+      if (attractor < 0 && qos.attract_unserved) {
+        double best = std::numeric_limits<double>::infinity();
+        for (int i : spare) {
+          if (!premium && s.channels[static_cast<std::size_t>(i)] != 0) continue;
+          const double d2 = (s.positions_m.col(i) - x).squaredNorm();
+          if (d2 < best) {
+            best = d2;
+            attractor = i;
+          }
+        }
+      }
+      if (attractor >= 0) {
+        const double c2 = premium ? c2_premium : qos.c2_regular;
+        const double weight =
+            qos.attraction == AttractionWeight::qos ? c2 * attraction_factor(rate_mbps, target_mbps, qos.beta, control) : c2;
+        p.pull.col(attractor) += weight * sigma_gradient(x - s.positions_m.col(attractor), eps);
+        ++p.count[static_cast<std::size_t>(attractor)];
+      }
+      // R_i: a user below target pushes away the UAVs within range that are not connected to it (the
+      // paper), or only those on its serving UAV's channel, whose interference holds it back (co_channel).
+      if (in.qos.satisfied[u]) continue;
+      const double weight =
+          qos.repulsion == RepulsionWeight::deficit ? control.c1 * repulsion_deficit(rate_mbps, target_mbps) : control.c1;
+      if (!(weight > 0.0)) continue;
+      if (co_channel && serving < 0) continue;
+      const std::vector<int>& pushed =
+          co_channel ? on_channel[static_cast<std::size_t>(s.channels[static_cast<std::size_t>(serving)])] : alive;
+      for (int i : pushed) {
+        if (i == serving || i == attractor) continue;
+        const Eigen::Vector2d z = x - s.positions_m.col(i);
+        if (z.squaredNorm() > range_sq) continue;
+        p.pull.col(i) -= weight * sigma_gradient(z, eps);
+        ++p.count[static_cast<std::size_t>(i)];
+      }
+    }
+  });
+  Eigen::Matrix2Xd pull = Eigen::Matrix2Xd::Zero(2, m);
+  std::vector<int> count(static_cast<std::size_t>(m), 0);
+  for (const Partial& p : partials) {
+    pull += p.pull;
+    for (int i = 0; i < m; ++i) count[static_cast<std::size_t>(i)] += p.count[static_cast<std::size_t>(i)];
+  }
+  for (int i : alive) {
+    const auto u = static_cast<std::size_t>(i);
+    double w = 1.0;
+    if (qos.user_terms == UserTermWeighting::mean) w = count[u] > 0 ? 1.0 / count[u] : 0.0;
+    out.incentive.col(i) = w * pull.col(i) - qos.velocity_damping_per_s * s.velocities_mps.col(i);
+  }
+
+  // Seek (our addition): a UAV that serves nobody takes up a velocity toward the nearest user it could
+  // serve and nobody does, at up to seek_speed_mps, slowing within about d of it. The paper's sums run
+  // over users within range only, so without this a swarm that starts away from its crowd never finds it.
+  if (qos.seek_speed_mps <= 0.0) return;
+  const double slow_m = fleet.min_separation_m;
+  for (int i : alive) {
+    if (in.association.served[static_cast<std::size_t>(i)] > 0) continue;
+    const int target = nearest_unserved_user(in, i);
+    if (target < 0) continue;
+    const Eigen::Vector2d z = users.positions_m.col(target) - s.positions_m.col(i);
+    const Eigen::Vector2d desired_mps = qos.seek_speed_mps * z / std::sqrt(z.squaredNorm() + slow_m * slow_m);
+    out.incentive.col(i) = qos.seek_gain_per_s * (desired_mps - s.velocities_mps.col(i));
+    out.seeking[static_cast<std::size_t>(i)] = 1;
+  }
+}
+
+void QosController::control(const ControlView& view, ControlTerms& out) {
+  lattice_and_consensus(view, control_, {/*over_capacity=*/true, qos_.over_capacity}, out);
+  incentive(view, out);
+  out.total = out.lattice + out.consensus + out.incentive;
+}
+
+}  // namespace uav
