@@ -30,7 +30,7 @@ TEST(Scenario, AMinimalFileTakesTable1DefaultsAndResolvesTheConfigAgainstItsFold
   EXPECT_EQ(s.sumo.config, dir / "x.sumocfg");
   EXPECT_EQ(s.swarm.radio.tx_power_dbm, 37.0);
   EXPECT_EQ(s.swarm.fleet.capacity, 80);
-  EXPECT_EQ(s.swarm.control.mode, uav::ControlMode::qos);
+  EXPECT_EQ(s.swarm.control.mode, "qos");
   EXPECT_EQ(s.uav_count, 15);
   const nlohmann::json resolved = s.resolved();
   EXPECT_EQ(resolved["radio"]["bandwidth_hz"], 15.0e6);
@@ -44,7 +44,7 @@ TEST(Scenario, OverridesWinOverTheFileAndTakeTomlValuesOrBareWords) {
   const Scenario s = load_scenario(file, {"uav.count=7", "control.mode=flocking", "radio.noise_dbm=-90.5",
                                           "sumo.extra_args=[\"--begin\", \"10\"]"});
   EXPECT_EQ(s.uav_count, 7);
-  EXPECT_EQ(s.swarm.control.mode, uav::ControlMode::flocking);
+  EXPECT_EQ(s.swarm.control.mode, "flocking");
   EXPECT_EQ(s.swarm.radio.noise_dbm, -90.5);
   EXPECT_EQ(s.sumo.extra_args, (std::vector<std::string>{"--begin", "10"}));
 }

@@ -1,4 +1,7 @@
 #include "uav/controller.h"
+#include "uav/controller_registry.h"
+#include "uav/flocking_terms.h"
+#include "uav/swarm.h"
 
 #include "test_support.h"
 
@@ -76,9 +79,16 @@ struct Frozen {
   UserQos qos;
 };
 
-ControlTerms controls_of(const Frozen& f, const ControlParams& control = {}, const FleetParams& fleet = {}) {
+// The control input of the controller `params.control.mode` names, made by its registered factory as the
+// swarm makes it, for the frozen state `f`.
+ControlTerms controls_of(const Frozen& f, const SwarmParams& params = {}) {
+  const std::unique_ptr<Controller> controller = make_controller(params, f.state.size());
+  const ControlView view{0.0, 0.0, f.users, f.state, f.association, f.qos, params.fleet, params.dynamics, params.radio, 1};
   ControlTerms terms;
-  compute_controls({f.users, f.state, f.association, f.qos}, fleet, control, terms);
+  terms.reset(f.state.size());
+  std::vector<ChannelSwitch> switches;
+  controller->choose_channels(view, switches);
+  controller->control(view, terms);
   return terms;
 }
 
@@ -108,8 +118,8 @@ TEST(Lattice, RepelsBelowDAttractsBetweenDAndRIgnoresBeyondR) {
 }
 
 TEST(Lattice, ASeparateLatticeRangeIgnoresNeighboursBeyondIt) {
-  ControlParams control;
-  control.lattice_range_m = 120.0;
+  SwarmParams control;
+  control.control.lattice_range_m = 120.0;
   const Frozen f = no_users(make_state({{0, 0}, {150, 0}}));
   EXPECT_EQ(controls_of(f, control).lattice.norm(), 0.0);  // 150 m > 120 m: not a neighbour any more
   EXPECT_GT(controls_of(f).lattice(0, 0), 0.0);          // within r = 300 m it attracts
@@ -157,10 +167,10 @@ TEST(OverCapacity, EquationReadingMovesTheOverloadedUavTowardItsNeighbours) {
 TEST(OverCapacity, TextReadingPullsTowardAnOverloadedNeighbour) {
   Frozen f = no_users(make_state({{0, 0}, {100, 0}}));
   f.association.candidates = {0, 120};
-  ControlParams text;
-  text.over_capacity = OverCapacityReading::neighbour_text;
+  SwarmParams text;
+  text.qos.over_capacity = OverCapacityReading::neighbour_text;
   const ControlTerms t = controls_of(f, text);
-  const double ramp = over_capacity_ramp(120, 80, text);
+  const double ramp = over_capacity_ramp(120, 80, text.control);
   EXPECT_NEAR(t.lattice(0, 0), ramp * sigma_gradient(Eigen::Vector2d(100, 0), 0.1).x(), 1e-12);  // UAV 0 approaches
   EXPECT_NEAR(t.lattice(0, 1), 0.0, 1e-12);  // UAV 1 is not pulled toward the idle UAV 0
 }
@@ -169,15 +179,15 @@ TEST(OverCapacity, TextReadingPullsTowardAnOverloadedNeighbour) {
 TEST(AttractionFactor, IsPhiOfRhoAtZeroZeroAtRhoRepulsiveBelowBetaRhoAndZeroFromBetaRho) {
   const ControlParams control;
   const double rho = 60.0;
-  EXPECT_NEAR(attraction_factor(0.0, rho, control), 5.0 * rho / std::sqrt(1.0 + rho * rho), 1e-12);  // α_0(0) = 1
-  EXPECT_NEAR(attraction_factor(rho, rho, control), 0.0, 1e-12);  // φ(0) = 0: a user at target stops pulling
-  EXPECT_NEAR(attraction_factor(1.5 * rho, rho, control), 0.0, 1e-12);  // α_0(1) = 0
-  EXPECT_EQ(attraction_factor(2.0 * rho, rho, control), 0.0);            // beyond βρ: nothing
+  EXPECT_NEAR(attraction_factor(0.0, rho, 1.5, control), 5.0 * rho / std::sqrt(1.0 + rho * rho), 1e-12);  // α_0(0) = 1
+  EXPECT_NEAR(attraction_factor(rho, rho, 1.5, control), 0.0, 1e-12);  // φ(0) = 0: a user at target stops pulling
+  EXPECT_NEAR(attraction_factor(1.5 * rho, rho, 1.5, control), 0.0, 1e-12);  // α_0(1) = 0
+  EXPECT_EQ(attraction_factor(2.0 * rho, rho, 1.5, control), 0.0);            // beyond βρ: nothing
   // Half way to target: α_0(1/3) = ½(1 + cos(π/3)) = 0.75, φ(30) = 5·30/sqrt(901).
-  EXPECT_NEAR(attraction_factor(30.0, rho, control), 0.75 * 150.0 / std::sqrt(901.0), 1e-12);
+  EXPECT_NEAR(attraction_factor(30.0, rho, 1.5, control), 0.75 * 150.0 / std::sqrt(901.0), 1e-12);
   // Between ρ and βρ: α_0(1.2/1.5) = ½(1 + cos(0.8π)), φ(−12) = −60/sqrt(145): pushes away.
-  EXPECT_NEAR(attraction_factor(72.0, rho, control), 0.5 * (1.0 + std::cos(0.8 * M_PI)) * -60.0 / std::sqrt(145.0), 1e-12);
-  EXPECT_LT(attraction_factor(72.0, rho, control), 0.0);
+  EXPECT_NEAR(attraction_factor(72.0, rho, 1.5, control), 0.5 * (1.0 + std::cos(0.8 * M_PI)) * -60.0 / std::sqrt(145.0), 1e-12);
+  EXPECT_LT(attraction_factor(72.0, rho, 1.5, control), 0.0);
 }
 
 TEST(RepulsionDeficit, IsTheRelativeShortfallAndZeroAtOrAboveTarget) {
@@ -202,9 +212,9 @@ Frozen one_uav_two_users(double rate_mbps) {
 }
 
 TEST(Incentive, PaperAttractionIsC2TimesTheQosFactorTimesTheSigmaGradient) {
-  const ControlParams control;  // the paper: c2·α_0(C/(βρ))·φ(ρ − C)·σ_ε(q_m − q_i), summed
+  const SwarmParams control;  // the paper: c2·α_0(C/(βρ))·φ(ρ − C)·σ_ε(q_m − q_i), summed
   const ControlTerms t = controls_of(one_uav_two_users(20.0), control);
-  const double factor = attraction_factor(20.0, 50.0, control);
+  const double factor = attraction_factor(20.0, 50.0, control.qos.beta, control.control);
   const double gradient = sigma_gradient(Eigen::Vector2d(100, 0), 0.1).x();
   EXPECT_NEAR(t.incentive(0, 0), 1.5 * 4.0 * factor * gradient, 1e-12);  // premium: c2 = 1.5 · 4
   EXPECT_NEAR(t.incentive(1, 0), 4.0 * factor * gradient, 1e-12);        // regular: c2 = 4
@@ -213,8 +223,8 @@ TEST(Incentive, PaperAttractionIsC2TimesTheQosFactorTimesTheSigmaGradient) {
 }
 
 TEST(Incentive, ConstantAttractionWeighsPremiumOneAndAHalfTimesRegular) {
-  ControlParams control;
-  control.attraction = AttractionWeight::constant;
+  SwarmParams control;
+  control.qos.attraction = AttractionWeight::constant;
   const ControlTerms t = controls_of(one_uav_two_users(60.0), control);
   // Both users 100 m away: σ_ε has the same magnitude, so the pull's components are c2(P) and c2(R).
   EXPECT_NEAR(t.incentive(0, 0) / t.incentive(1, 0), 1.5, 1e-12);
@@ -236,8 +246,8 @@ Frozen held_back_user() {
 }
 
 TEST(Incentive, PaperRepulsionIsC1TimesTheDeficitFromEveryUnconnectedUavInRange) {
-  ControlParams control;
-  control.a = control.b = 1e-9;  // silence the lattice: only the incentive acts
+  SwarmParams control;
+  control.control.a = control.control.b = 1e-9;  // silence the lattice: only the incentive acts
   Frozen f = held_back_user();
   ControlTerms t = controls_of(f, control);
   // c1·((ρ − C)/ρ)^+·σ_ε(q_i − q_m) = 6 · 0.8 · σ_ε((−150, 0)).
@@ -250,10 +260,10 @@ TEST(Incentive, PaperRepulsionIsC1TimesTheDeficitFromEveryUnconnectedUavInRange)
 }
 
 TEST(Incentive, CoChannelRepulsionPushesOnlyUavsOnTheServingChannel) {
-  ControlParams control;
-  control.a = control.b = 1e-9;
-  control.repulsion_set = RepulsionSet::co_channel;
-  control.repulsion = RepulsionWeight::constant;
+  SwarmParams control;
+  control.control.a = control.control.b = 1e-9;
+  control.qos.repulsion_set = RepulsionSet::co_channel;
+  control.qos.repulsion = RepulsionWeight::constant;
   Frozen f = held_back_user();
   ControlTerms t = controls_of(f, control);
   EXPECT_NEAR(t.incentive(0, 0), 6.0 * sigma_gradient(Eigen::Vector2d(-150, 0), 0.1).x(), 1e-12);  // c1, constant
@@ -263,16 +273,16 @@ TEST(Incentive, CoChannelRepulsionPushesOnlyUavsOnTheServingChannel) {
 }
 
 TEST(Incentive, MeanWeightingDividesTheUserSumsByTheirCount) {
-  ControlParams sum, mean;
-  mean.user_terms = UserTermWeighting::mean;
+  SwarmParams sum, mean;
+  mean.qos.user_terms = UserTermWeighting::mean;
   const Frozen f = one_uav_two_users(20.0);
   EXPECT_NEAR((controls_of(f, mean).incentive - 0.5 * controls_of(f, sum).incentive).norm(), 0.0, 1e-12);
 }
 
 TEST(Seek, AnIdleUavFliesTowardTheNearestUnservedUserItCouldServe) {
-  ControlParams control;
-  control.seek_speed_mps = 12.0;
-  control.seek_gain_per_s = 1.0;
+  SwarmParams control;
+  control.qos.seek_speed_mps = 12.0;
+  control.qos.seek_gain_per_s = 1.0;
   Frozen f;
   f.users = make_users({{1000, 0, R, 10}, {0, 2000, R, 10}});
   f.state = make_state({{0, 0}});
@@ -296,8 +306,8 @@ TEST(Seek, AnIdleUavFliesTowardTheNearestUnservedUserItCouldServe) {
 }
 
 TEST(Control, StaticModeNeverMoves) {
-  ControlParams control;
-  control.mode = ControlMode::static_;
+  SwarmParams control;
+  control.control.mode = "static";
   const ControlTerms t = controls_of(one_uav_two_users(10.0), control);
   EXPECT_EQ(t.total.norm(), 0.0);
 }
@@ -319,13 +329,11 @@ TEST(ControlParams, RefusesBadValuesNamingTheParameter) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("control.epsilon"), std::string::npos);
   }
-  EXPECT_THROW(parse_control_mode("swarm"), std::invalid_argument);
-  EXPECT_EQ(parse_control_mode("flocking"), ControlMode::flocking);
   EXPECT_THROW(parse_reading("literal"), std::invalid_argument);
   EXPECT_EQ(parse_reading("robust"), Reading::robust);
-  p = ControlParams{};
-  p.beta = 0.5;  // α_0(C/(βρ)) would stop pulling below target
-  EXPECT_THROW(p.validate(), std::invalid_argument);
+  QosParams q;
+  q.beta = 0.5;  // α_0(C/(βρ)) would stop pulling below target
+  EXPECT_THROW(q.validate(), std::invalid_argument);
 }
 
 }  // namespace

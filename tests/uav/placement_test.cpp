@@ -119,8 +119,8 @@ TEST(KmeansMode, TheSwarmFliesToTheCentroidsWithinItsLimitsAndReplansWhenAUavFai
   add_group(users, 0.0, 0.0, 30, R);
   add_group(users, 600.0, 0.0, 40, P);
   SwarmParams params;
-  params.control.mode = ControlMode::kmeans;
-  params.control.replan_interval_s = 5.0;
+  params.control.mode = "kmeans";
+  params.kmeans.replan_interval_s = 5.0;
   Swarm swarm(params, make_state({{550.0, 300.0}, {50.0, -300.0}}));
   const double dt = 0.1;
   double fastest_mps = 0.0;
@@ -137,9 +137,11 @@ TEST(KmeansMode, TheSwarmFliesToTheCentroidsWithinItsLimitsAndReplansWhenAUavFai
   // UAV 0 fails: the next evaluation re-plans with the one left, which now takes both groups (70 ≤ 80).
   swarm.fail({0});
   swarm.evaluate(users, step * dt);
-  ASSERT_NE(swarm.placement(), nullptr);
-  EXPECT_EQ(swarm.placement()->cluster_of_uav[0], -1);
-  EXPECT_LT((swarm.placement()->targets_m.col(1) - users.positions_m.rowwise().mean()).norm(), 1e-9);
+  const auto* kmeans = dynamic_cast<const KmeansController*>(&swarm.controller());
+  ASSERT_NE(kmeans, nullptr);
+  ASSERT_NE(kmeans->placement(), nullptr);
+  EXPECT_EQ(kmeans->placement()->cluster_of_uav[0], -1);
+  EXPECT_LT((kmeans->placement()->targets_m.col(1) - users.positions_m.rowwise().mean()).norm(), 1e-9);
 }
 
 }  // namespace

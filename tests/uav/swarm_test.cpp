@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace uav {
 namespace {
@@ -28,7 +29,7 @@ struct Outcome {
   std::vector<int> channels;
 };
 
-Outcome run_first_experiment(ControlMode mode, std::initializer_list<std::pair<double, double>> starts,
+Outcome run_first_experiment(const std::string& mode, std::initializer_list<std::pair<double, double>> starts,
                              double duration_s = 150.0, Reading reading = Reading::paper) {
   SwarmParams params;
   apply_reading(reading, params);
@@ -47,7 +48,7 @@ Outcome run_first_experiment(ControlMode mode, std::initializer_list<std::pair<d
   // Printed for docs/reproduction.md: the figures of the reproduction come from this line.
   std::printf("[first experiment] mode %s, reading %s, after %.0f s: rates P1 %.1f P2 %.1f R %.1f Mbps, "
               "separation %.1f m, channels %d %d\n",
-              to_string(mode), to_string(reading), duration_s, o.rates_mbps[0], o.rates_mbps[1], o.rates_mbps[2],
+              mode.c_str(), to_string(reading), duration_s, o.rates_mbps[0], o.rates_mbps[1], o.rates_mbps[2],
               o.separation_m, o.channels[0], o.channels[1]);
   return o;
 }
@@ -73,7 +74,7 @@ class FirstExperiment : public ::testing::TestWithParam<Starts> {};
 TEST_P(FirstExperiment, RobustReadingBringsAllThreeUsersToTargetAtLeastDApart) {
   const auto& starts = GetParam();
   expect_all_three_at_target_at_least_d_apart(
-      run_first_experiment(ControlMode::qos, {starts[0], starts[1]}, 150.0, Reading::robust), false);
+      run_first_experiment("qos", {starts[0], starts[1]}, 150.0, Reading::robust), false);
 }
 
 INSTANTIATE_TEST_SUITE_P(ArbitraryStarts, FirstExperiment,
@@ -86,7 +87,7 @@ class FirstExperimentPaperReading : public ::testing::TestWithParam<Starts> {};
 
 TEST_P(FirstExperimentPaperReading, BringsAllThreeUsersToTargetKeepingDToR) {
   const auto& starts = GetParam();
-  expect_all_three_at_target_at_least_d_apart(run_first_experiment(ControlMode::qos, {starts[0], starts[1]}), true);
+  expect_all_three_at_target_at_least_d_apart(run_first_experiment("qos", {starts[0], starts[1]}), true);
 }
 
 INSTANTIATE_TEST_SUITE_P(StartsWhereThePaperHolds, FirstExperimentPaperReading,
@@ -95,13 +96,13 @@ INSTANTIATE_TEST_SUITE_P(StartsWhereThePaperHolds, FirstExperimentPaperReading,
 // The printed controller dissipates nothing: with every user served above βρ, h_i = 0, and with no damping
 // term the velocity the UAVs gained on the way keeps them going until their users are out of range.
 TEST(FirstExperimentPaperReading, UavsDriftOffOnceTheirUsersAreServedAboveBetaRho) {
-  const Outcome o = run_first_experiment(ControlMode::qos, {{100, 100}, {150, -60}});
+  const Outcome o = run_first_experiment("qos", {{100, 100}, {150, -60}});
   EXPECT_EQ(o.rates_mbps, (std::vector<double>{0.0, 0.0, 0.0}));
-  EXPECT_GT(run_first_experiment(ControlMode::qos, {{100, 100}, {150, -60}}, 30.0).rates_mbps[2], 1.5 * regular_target_mbps);
+  EXPECT_GT(run_first_experiment("qos", {{100, 100}, {150, -60}}, 30.0).rates_mbps[2], 1.5 * regular_target_mbps);
 }
 
 TEST(FirstExperimentPaperReading, AFarStartIsNeverFound) {
-  const Outcome o = run_first_experiment(ControlMode::qos, {{1200, 800}, {1300, 900}});
+  const Outcome o = run_first_experiment("qos", {{1200, 800}, {1300, 900}});
   EXPECT_EQ(o.rates_mbps, (std::vector<double>{0.0, 0.0, 0.0}));
 }
 
@@ -138,14 +139,14 @@ TEST(FullUav, PaperReadingLeavesThemUnservedSinceNoTermReachesOutOfRange) {
 }
 
 TEST(FirstExperimentBaseline, FlockingModeLeavesUsersBelowTarget) {
-  const Outcome o = run_first_experiment(ControlMode::flocking, {{-200, 150}, {300, -100}});
+  const Outcome o = run_first_experiment("flocking", {{-200, 150}, {300, -100}});
   const int satisfied = o.satisfied[0] + o.satisfied[1] + o.satisfied[2];
   EXPECT_LT(satisfied, 3);
   EXPECT_EQ(o.channels, (std::vector<int>{0, 0}));  // no channel switching without the QoS term
 }
 
 TEST(Swarm, StaticModeKeepsEveryUavWhereItStarted) {
-  const Outcome o = run_first_experiment(ControlMode::static_, {{-200, 150}, {300, -100}}, 10.0);
+  const Outcome o = run_first_experiment("static", {{-200, 150}, {300, -100}}, 10.0);
   EXPECT_NEAR(o.separation_m, std::hypot(500.0, 250.0), 1e-12);
 }
 
@@ -180,7 +181,7 @@ TEST(Swarm, AFailedUavNeitherServesNorMoves) {
 TEST(Swarm, FlockingTracksTheCrowdsVelocityBetweenCrowdUpdatesNotBetweenSubsteps) {
   // One user walking east at 1 m/s, seen every 0.1 s; the swarm takes two 0.05 s steps per sighting.
   SwarmParams params;
-  params.control.mode = ControlMode::flocking;
+  params.control.mode = "flocking";
   Swarm swarm(params, make_state({{0, 50}}));
   Users users = make_users({{0, 0, R, 10}});
   for (int update = 0; update < 20; ++update) {
@@ -194,7 +195,7 @@ TEST(Swarm, FlockingTracksTheCrowdsVelocityBetweenCrowdUpdatesNotBetweenSubsteps
       // γ term: −c1·σ1(q − centroid) − k_d·(p − p_crowd), with p_crowd = (1, 0) m/s at every substep.
       const Eigen::Vector2d z = frozen.positions_m.col(0) - users.positions_m.col(0);
       const Eigen::Vector2d expected = -params.control.c1 * z / std::sqrt(1.0 + z.squaredNorm()) -
-                                       params.control.gamma_velocity_gain_per_s *
+                                       params.flocking.gamma_velocity_gain_per_s *
                                            (frozen.velocities_mps.col(0) - Eigen::Vector2d(1.0, 0.0));
       EXPECT_NEAR((swarm.control_terms().incentive.col(0) - expected).norm(), 0.0, 1e-9) << update << " " << sub;
     }
