@@ -1,7 +1,8 @@
 # Unit tests of the swarm (no SUMO) and integration tests of the co-simulation (real SUMO).
-file(GLOB uav_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/uav/*_test.cpp)
+file(GLOB_RECURSE uav_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/uav/*_test.cpp)
 add_executable(uav_tests ${uav_test_sources})
 target_link_libraries(uav_tests PRIVATE uav GTest::gtest_main uavcosim_warnings)
+target_include_directories(uav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/uav)
 gtest_discover_tests(uav_tests DISCOVERY_TIMEOUT 60)
 
 if(UAVCOSIM_BUILD_COSIM)

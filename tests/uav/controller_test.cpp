@@ -1,8 +1,10 @@
 #include "uav/controller.h"
 #include "uav/controller_registry.h"
-#include "uav/flocking_terms.h"
-#include "uav/swarm.h"
+#include "uav/controllers/channel_switching.h"
+#include "uav/controllers/qos.h"
+#include "uav/controllers/static.h"
 
+#include "frozen_step.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -10,306 +12,19 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 namespace uav {
 namespace {
 
 using namespace testing;
 
-TEST(SigmaNorm, GradientMatchesCentralFiniteDifferences) {
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> coord(-300.0, 300.0);
-  for (int trial = 0; trial < 50; ++trial) {
-    const Eigen::Vector2d z(coord(rng), coord(rng));
-    const double h = 1e-5;
-    Eigen::Vector2d numeric;
-    for (int axis = 0; axis < 2; ++axis) {
-      Eigen::Vector2d dz = Eigen::Vector2d::Zero();
-      dz[axis] = h;
-      numeric[axis] = (sigma_norm(z + dz, 0.1) - sigma_norm(z - dz, 0.1)) / (2 * h);
-    }
-    EXPECT_NEAR((sigma_gradient(z, 0.1) - numeric).norm(), 0.0, 1e-6);
-  }
-}
-
-TEST(SigmaNorm, IsZeroAtZeroAndMatchesTheScalarForm) {
-  EXPECT_EQ(sigma_norm(Eigen::Vector2d::Zero(), 0.1), 0.0);
-  EXPECT_DOUBLE_EQ(sigma_norm(Eigen::Vector2d(30, 40), 0.1), sigma_norm(50.0, 0.1));
-  EXPECT_NEAR(sigma_norm(100.0, 0.1), (std::sqrt(1001.0) - 1.0) / 0.1, 1e-12);
-}
-
-TEST(Phi, IsZeroAtZeroForEqualAndUnequalGains) {
-  EXPECT_NEAR(phi(0.0, 5.0, 5.0), 0.0, 1e-15);
-  EXPECT_NEAR(phi(0.0, 2.0, 7.0), 0.0, 1e-14);  // c = |a−b|/sqrt(4ab) makes φ(0) = 0 for any a ≤ b
-  EXPECT_LT(phi(-10.0, 5.0, 5.0), 0.0);        // repulsive below d
-  EXPECT_GT(phi(10.0, 5.0, 5.0), 0.0);         // attractive above d
-  EXPECT_NEAR(phi(1e9, 2.0, 7.0), 2.0, 1e-6);   // attraction saturates at a
-  EXPECT_NEAR(phi(-1e9, 2.0, 7.0), -7.0, 1e-6); // repulsion at −b
-}
-
-TEST(Bump, IsContinuousAndOneThenHalfThenZero) {
-  const double h = 0.2;
-  EXPECT_EQ(bump(0.0, h), 1.0);
-  EXPECT_NEAR(bump(h - 1e-12, h) - bump(h + 1e-12, h), 0.0, 1e-9);
-  EXPECT_NEAR(bump(1.0 - 1e-12, h), 0.0, 1e-9);
-  EXPECT_EQ(bump(1.0 + 1e-12, h), 0.0);
-  EXPECT_NEAR(bump(0.6, h), 0.5, 1e-12);  // the midpoint of [h, 1]
-  double previous = 1.0;
-  for (double z = 0.0; z <= 1.0; z += 0.001) {
-    EXPECT_LE(bump(z, h), previous + 1e-12);
-    EXPECT_LE(std::abs(bump(z, h) - previous), 0.01);  // no jumps
-    previous = bump(z, h);
-  }
-}
-
-TEST(PhiAlpha, VanishesAtTheDesiredSeparation) {
-  const ControlParams control;
-  const double d_sigma = sigma_norm(100.0, control.epsilon);
-  const double r_sigma = sigma_norm(300.0, control.epsilon);
-  EXPECT_NEAR(phi_alpha(d_sigma, d_sigma, r_sigma, control), 0.0, 1e-14);
-  EXPECT_LT(phi_alpha(sigma_norm(80.0, 0.1), d_sigma, r_sigma, control), 0.0);
-  EXPECT_GT(phi_alpha(sigma_norm(150.0, 0.1), d_sigma, r_sigma, control), 0.0);
-  EXPECT_EQ(phi_alpha(r_sigma * 1.01, d_sigma, r_sigma, control), 0.0);
-}
-
-struct Frozen {
-  Users users;
-  SwarmState state;
-  Association association;
-  UserQos qos;
-};
-
-// The control input of the controller `params.control.mode` names, made by its registered factory as the
-// swarm makes it, for the frozen state `f`.
-ControlTerms controls_of(const Frozen& f, const SwarmParams& params = {}) {
-  const std::unique_ptr<Controller> controller = make_controller(params, f.state.size());
-  const ControlView view{0.0, 0.0, f.users, f.state, f.association, f.qos, params.fleet, params.dynamics, params.radio, 1};
-  ControlTerms terms;
-  terms.reset(f.state.size());
-  std::vector<ChannelSwitch> switches;
-  controller->choose_channels(view, switches);
-  controller->control(view, terms);
-  return terms;
-}
-
-Frozen no_users(SwarmState state) {
-  Frozen f;
-  f.state = std::move(state);
-  f.association.candidates.assign(static_cast<std::size_t>(f.state.size()), 0);
-  f.association.served.assign(static_cast<std::size_t>(f.state.size()), 0);
-  return f;
-}
-
-TEST(Lattice, PairForcesAreEqualAndOpposite) {
-  for (double separation : {50.0, 100.0, 180.0, 290.0}) {
-    const ControlTerms t = controls_of(no_users(make_state({{10, 20}, {10 + separation * 0.6, 20 + separation * 0.8}})));
-    EXPECT_NEAR((t.lattice.col(0) + t.lattice.col(1)).norm(), 0.0, 1e-12) << separation;
-  }
-}
-
-TEST(Lattice, RepelsBelowDAttractsBetweenDAndRIgnoresBeyondR) {
-  auto pull_on_first = [](double separation) {
-    return controls_of(no_users(make_state({{0, 0}, {separation, 0}}))).lattice(0, 0);
-  };
-  EXPECT_LT(pull_on_first(60.0), 0.0);
-  EXPECT_NEAR(pull_on_first(100.0), 0.0, 1e-12);
-  EXPECT_GT(pull_on_first(150.0), 0.0);
-  EXPECT_EQ(pull_on_first(310.0), 0.0);
-}
-
-TEST(Lattice, ASeparateLatticeRangeIgnoresNeighboursBeyondIt) {
-  SwarmParams control;
-  control.control.lattice_range_m = 120.0;
-  const Frozen f = no_users(make_state({{0, 0}, {150, 0}}));
-  EXPECT_EQ(controls_of(f, control).lattice.norm(), 0.0);  // 150 m > 120 m: not a neighbour any more
-  EXPECT_GT(controls_of(f).lattice(0, 0), 0.0);          // within r = 300 m it attracts
-}
-
-TEST(Consensus, ConservesTotalMomentum) {
-  SwarmState state = make_state({{0, 0}, {120, 0}, {60, 90}, {200, 50}, {-80, 40}});
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> v(0.0, 3.0);
-  for (int i = 0; i < state.size(); ++i) state.velocities_mps.col(i) = Eigen::Vector2d(v(rng), v(rng));
-  const ControlTerms t = controls_of(no_users(state));
-  EXPECT_NEAR(t.consensus.rowwise().sum().norm(), 0.0, 1e-12);
-  EXPECT_GT(t.consensus.norm(), 0.1);  // and it does act
-}
-
-// o(e) = a·(1 − α_0(‖e‖_σ/‖N^max‖_σ)) with N^max = 80, ε = 0.1, a = 5: ‖z‖_σ = (sqrt(1 + 0.1z²) − 1)/0.1,
-// α_0(x) = ½(1 + cos πx) on [0, 1].
-TEST(OverCapacityRamp, MatchesTheClosedFormAt0_10_40_80ExcessUsers) {
-  const ControlParams control;
-  auto sigma = [](double x) { return (std::sqrt(1.0 + 0.1 * x * x) - 1.0) / 0.1; };
-  auto expected = [&](double excess) {
-    const double ratio = std::min(sigma(excess) / sigma(80.0), 1.0);
-    return 5.0 * (1.0 - 0.5 * (1.0 + std::cos(M_PI * ratio)));
-  };
-  EXPECT_EQ(over_capacity_ramp(80, 80, control), 0.0);   // at capacity: nothing
-  EXPECT_EQ(over_capacity_ramp(30, 80, control), 0.0);   // below it: nothing
-  EXPECT_NEAR(over_capacity_ramp(90, 80, control), expected(10), 1e-12);
-  EXPECT_NEAR(over_capacity_ramp(90, 80, control), 0.1111, 1e-4);    // ratio 23.166/243.18 = 0.0953
-  EXPECT_NEAR(over_capacity_ramp(120, 80, control), expected(40), 1e-12);
-  EXPECT_NEAR(over_capacity_ramp(120, 80, control), 2.348, 1e-3);    // ratio 116.89/243.18 = 0.4807
-  EXPECT_NEAR(over_capacity_ramp(160, 80, control), 5.0, 1e-12);     // e = N^max: the full gain a
-  EXPECT_NEAR(over_capacity_ramp(400, 80, control), 5.0, 1e-12);     // and no more beyond
-}
-
-TEST(OverCapacity, EquationReadingMovesTheOverloadedUavTowardItsNeighbours) {
-  Frozen f = no_users(make_state({{0, 0}, {100, 0}}));  // at d: the lattice alone is neutral
-  f.association.candidates = {0, 120};                  // UAV 1: 40 users over N^max = 80
-  const ControlTerms t = controls_of(f);                // the paper's reading: o(e_i), the UAV's own |M_i|
-  const double ramp = over_capacity_ramp(120, 80, ControlParams{});
-  const double toward = sigma_gradient(Eigen::Vector2d(100, 0), 0.1).x();
-  EXPECT_NEAR(t.lattice(0, 1), -ramp * toward, 1e-12);  // the overloaded UAV 1 moves toward UAV 0
-  EXPECT_NEAR(t.lattice(0, 0), 0.0, 1e-12);             // UAV 0 stays
-}
-
-TEST(OverCapacity, TextReadingPullsTowardAnOverloadedNeighbour) {
-  Frozen f = no_users(make_state({{0, 0}, {100, 0}}));
-  f.association.candidates = {0, 120};
-  SwarmParams text;
-  text.qos.over_capacity = OverCapacityReading::neighbour_text;
-  const ControlTerms t = controls_of(f, text);
-  const double ramp = over_capacity_ramp(120, 80, text.control);
-  EXPECT_NEAR(t.lattice(0, 0), ramp * sigma_gradient(Eigen::Vector2d(100, 0), 0.1).x(), 1e-12);  // UAV 0 approaches
-  EXPECT_NEAR(t.lattice(0, 1), 0.0, 1e-12);  // UAV 1 is not pulled toward the idle UAV 0
-}
-
-// α_0(C/(βρ))·φ(ρ − C) with a = b = 5 (φ(z) = 5z/sqrt(1 + z²)), β = 1.5.
-TEST(AttractionFactor, IsPhiOfRhoAtZeroZeroAtRhoRepulsiveBelowBetaRhoAndZeroFromBetaRho) {
-  const ControlParams control;
-  const double rho = 60.0;
-  EXPECT_NEAR(attraction_factor(0.0, rho, 1.5, control), 5.0 * rho / std::sqrt(1.0 + rho * rho), 1e-12);  // α_0(0) = 1
-  EXPECT_NEAR(attraction_factor(rho, rho, 1.5, control), 0.0, 1e-12);  // φ(0) = 0: a user at target stops pulling
-  EXPECT_NEAR(attraction_factor(1.5 * rho, rho, 1.5, control), 0.0, 1e-12);  // α_0(1) = 0
-  EXPECT_EQ(attraction_factor(2.0 * rho, rho, 1.5, control), 0.0);            // beyond βρ: nothing
-  // Half way to target: α_0(1/3) = ½(1 + cos(π/3)) = 0.75, φ(30) = 5·30/sqrt(901).
-  EXPECT_NEAR(attraction_factor(30.0, rho, 1.5, control), 0.75 * 150.0 / std::sqrt(901.0), 1e-12);
-  // Between ρ and βρ: α_0(1.2/1.5) = ½(1 + cos(0.8π)), φ(−12) = −60/sqrt(145): pushes away.
-  EXPECT_NEAR(attraction_factor(72.0, rho, 1.5, control), 0.5 * (1.0 + std::cos(0.8 * M_PI)) * -60.0 / std::sqrt(145.0), 1e-12);
-  EXPECT_LT(attraction_factor(72.0, rho, 1.5, control), 0.0);
-}
-
-TEST(RepulsionDeficit, IsTheRelativeShortfallAndZeroAtOrAboveTarget) {
-  EXPECT_DOUBLE_EQ(repulsion_deficit(0.0, 100.0), 1.0);
-  EXPECT_DOUBLE_EQ(repulsion_deficit(25.0, 100.0), 0.75);
-  EXPECT_EQ(repulsion_deficit(100.0, 100.0), 0.0);
-  EXPECT_EQ(repulsion_deficit(150.0, 100.0), 0.0);
-}
-
-Frozen one_uav_two_users(double rate_mbps) {
-  Frozen f;
-  f.users = make_users({{100, 0, P, 50}, {0, 100, R, 50}});
-  f.state = make_state({{0, 0}});
-  f.association.serving_uav = {0, 0};
-  f.association.nearest_uav = {0, 0};
-  f.association.candidates = {2};
-  f.association.served = {2};
-  f.qos.rate_mbps = {rate_mbps, rate_mbps};
-  const auto satisfied = static_cast<std::uint8_t>(rate_mbps >= 50.0);
-  f.qos.satisfied = {satisfied, satisfied};
-  return f;
-}
-
-TEST(Incentive, PaperAttractionIsC2TimesTheQosFactorTimesTheSigmaGradient) {
-  const SwarmParams control;  // the paper: c2·α_0(C/(βρ))·φ(ρ − C)·σ_ε(q_m − q_i), summed
-  const ControlTerms t = controls_of(one_uav_two_users(20.0), control);
-  const double factor = attraction_factor(20.0, 50.0, control.qos.beta, control.control);
-  const double gradient = sigma_gradient(Eigen::Vector2d(100, 0), 0.1).x();
-  EXPECT_NEAR(t.incentive(0, 0), 1.5 * 4.0 * factor * gradient, 1e-12);  // premium: c2 = 1.5 · 4
-  EXPECT_NEAR(t.incentive(1, 0), 4.0 * factor * gradient, 1e-12);        // regular: c2 = 4
-  // Users served at βρ or more no longer pull: the UAV is free to go.
-  EXPECT_EQ(controls_of(one_uav_two_users(80.0), control).incentive.norm(), 0.0);
-}
-
-TEST(Incentive, ConstantAttractionWeighsPremiumOneAndAHalfTimesRegular) {
-  SwarmParams control;
-  control.qos.attraction = AttractionWeight::constant;
-  const ControlTerms t = controls_of(one_uav_two_users(60.0), control);
-  // Both users 100 m away: σ_ε has the same magnitude, so the pull's components are c2(P) and c2(R).
-  EXPECT_NEAR(t.incentive(0, 0) / t.incentive(1, 0), 1.5, 1e-12);
-  EXPECT_GT(t.incentive(1, 0), 0.0);
-}
-
-// One regular user at (150, 0) served by UAV 1 at (200, 0) at 20 of 100 Mbps; UAV 0 at (0, 0).
-Frozen held_back_user() {
-  Frozen f;
-  f.users = make_users({{150, 0, R, 100}});
-  f.state = make_state({{0, 0}, {200, 0}});
-  f.association.serving_uav = {1};
-  f.association.nearest_uav = {1};
-  f.association.candidates = {0, 1};
-  f.association.served = {0, 1};
-  f.qos.rate_mbps = {20};
-  f.qos.satisfied = {0};
-  return f;
-}
-
-TEST(Incentive, PaperRepulsionIsC1TimesTheDeficitFromEveryUnconnectedUavInRange) {
-  SwarmParams control;
-  control.control.a = control.control.b = 1e-9;  // silence the lattice: only the incentive acts
-  Frozen f = held_back_user();
-  ControlTerms t = controls_of(f, control);
-  // c1·((ρ − C)/ρ)^+·σ_ε(q_i − q_m) = 6 · 0.8 · σ_ε((−150, 0)).
-  EXPECT_NEAR(t.incentive(0, 0), 6.0 * 0.8 * sigma_gradient(Eigen::Vector2d(-150, 0), 0.1).x(), 1e-12);
-  f.state.channels = {1, 0};  // the paper's R_i does not look at channels
-  t = controls_of(f, control);
-  EXPECT_NEAR(t.incentive(0, 0), 6.0 * 0.8 * sigma_gradient(Eigen::Vector2d(-150, 0), 0.1).x(), 1e-12);
-  f.state.positions_m.col(0) = Eigen::Vector2d(-200, 0);  // 350 m away: beyond r, out of R_i
-  EXPECT_EQ(controls_of(f, control).incentive.col(0).norm(), 0.0);
-}
-
-TEST(Incentive, CoChannelRepulsionPushesOnlyUavsOnTheServingChannel) {
-  SwarmParams control;
-  control.control.a = control.control.b = 1e-9;
-  control.qos.repulsion_set = RepulsionSet::co_channel;
-  control.qos.repulsion = RepulsionWeight::constant;
-  Frozen f = held_back_user();
-  ControlTerms t = controls_of(f, control);
-  EXPECT_NEAR(t.incentive(0, 0), 6.0 * sigma_gradient(Eigen::Vector2d(-150, 0), 0.1).x(), 1e-12);  // c1, constant
-  f.state.channels = {1, 0};  // on another channel it holds nobody back
-  t = controls_of(f, control);
-  EXPECT_EQ(t.incentive(0, 0), 0.0);
-}
-
-TEST(Incentive, MeanWeightingDividesTheUserSumsByTheirCount) {
-  SwarmParams sum, mean;
-  mean.qos.user_terms = UserTermWeighting::mean;
-  const Frozen f = one_uav_two_users(20.0);
-  EXPECT_NEAR((controls_of(f, mean).incentive - 0.5 * controls_of(f, sum).incentive).norm(), 0.0, 1e-12);
-}
-
-TEST(Seek, AnIdleUavFliesTowardTheNearestUnservedUserItCouldServe) {
-  SwarmParams control;
-  control.qos.seek_speed_mps = 12.0;
-  control.qos.seek_gain_per_s = 1.0;
-  Frozen f;
-  f.users = make_users({{1000, 0, R, 10}, {0, 2000, R, 10}});
-  f.state = make_state({{0, 0}});
-  f.association.serving_uav = {-1, -1};
-  f.association.nearest_uav = {0, 0};
-  f.association.candidates = {0};
-  f.association.served = {0};
-  f.qos.rate_mbps = {0, 0};
-  f.qos.satisfied = {0, 0};
-  const ControlTerms t = controls_of(f, control);
-  // At rest: k·(v_des − 0), v_des = 12·z/sqrt(|z|² + d²) toward the nearer user (1000, 0).
-  EXPECT_NEAR(t.incentive(0, 0), 12.0 * 1000.0 / std::sqrt(1000.0 * 1000.0 + 100.0 * 100.0), 1e-12);
-  EXPECT_NEAR(t.incentive(1, 0), 0.0, 1e-12);
-  EXPECT_EQ(t.seeking, (std::vector<std::uint8_t>{1}));
-  // A UAV on a private channel seeks premium users only: here there are none.
-  f.state.channels = {1};
-  EXPECT_EQ(controls_of(f, control).seeking, (std::vector<std::uint8_t>{0}));
-  // The paper has no such term.
-  f.state.channels = {0};
-  EXPECT_EQ(controls_of(f).incentive.norm(), 0.0);
-}
-
 TEST(Control, StaticModeNeverMoves) {
   SwarmParams control;
   control.control.mode = "static";
-  const ControlTerms t = controls_of(one_uav_two_users(10.0), control);
-  EXPECT_EQ(t.total.norm(), 0.0);
+  Frozen f = no_users(make_state({{0, 0}, {50, 0}}));  // 50 m < d: the lattice would push them apart
+  EXPECT_GT(controls_of(f).total.norm(), 0.0);
+  EXPECT_EQ(controls_of(f, control).total.norm(), 0.0);
 }
 
 TEST(Control, FailedUavsGetNoInput) {
@@ -334,6 +49,286 @@ TEST(ControlParams, RefusesBadValuesNamingTheParameter) {
   QosParams q;
   q.beta = 0.5;  // α_0(C/(βρ)) would stop pulling below target
   EXPECT_THROW(q.validate(), std::invalid_argument);
+}
+
+// A controller of a user's: a constant push east, with one declared key.
+class ConstantPush : public Controller {
+ public:
+  explicit ConstantPush(const ControllerSetup& setup) : accel_mps2_(setup.options.real("accel_mps2")) {}
+  static std::string description() { return "Pushes every UAV east (a test controller)."; }
+  static std::vector<ControllerKey> keys() {
+    ControllerKey k;
+    k.name = "accel_mps2";
+    k.unit = "m/s²";
+    k.default_value = 1.0;
+    k.min = 0.0;
+    k.max = 10.0;
+    k.description = "The push, [0, 10].";
+    return {k};
+  }
+  void control(const ControlView& view, ControlTerms& out) override {
+    for (int i = 0; i < view.state.size(); ++i) out.total.col(i) = Eigen::Vector2d(accel_mps2_, 0.0);
+  }
+
+ private:
+  double accel_mps2_;
+};
+UAVCOSIM_REGISTER_CONTROLLER("test_constant_push", ConstantPush);
+
+TEST(Registry, TheBuiltInControllersComeFirstInTheirOrderThenTheRegisteredOnes) {
+  std::vector<std::string> names;
+  for (const ControllerInfo* c : registered_controllers()) names.push_back(c->name);
+  ASSERT_GE(names.size(), 5u);
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 4),
+            (std::vector<std::string>{"qos", "flocking", "static", "kmeans"}));
+  EXPECT_NE(std::find(names.begin(), names.end(), "test_constant_push"), names.end());
+  EXPECT_TRUE(find_controller("qos")->builtin);
+  EXPECT_FALSE(find_controller("test_constant_push")->builtin);
+  EXPECT_EQ(find_controller("swarm"), nullptr);
+}
+
+TEST(Registry, AnUnknownModeIsRefusedNamingTheKnownControllers) {
+  SwarmParams params;
+  params.control.mode = "swarm";
+  try {
+    (void)make_controller(params, 1);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("control.mode = \"swarm\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("qos, flocking, static, kmeans"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(params.validate(), std::invalid_argument);
+}
+
+TEST(Registry, RegisteringANameTwiceOrABadNameIsRefused) {
+  EXPECT_THROW(register_controller(detail::controller_info_of<ConstantPush>("test_constant_push")), std::logic_error);
+  EXPECT_THROW(register_controller(detail::controller_info_of<ConstantPush>("qos")), std::logic_error);
+  EXPECT_THROW(register_controller(detail::controller_info_of<ConstantPush>("Bad-Name")), std::logic_error);
+}
+
+TEST(Registry, AUserControllerFliesTheSwarmWithItsKeyOrItsDefault) {
+  SwarmParams params;
+  params.control.mode = "test_constant_push";
+  // Default 1 m/s²: after one 0.1 s step the UAV moves east at 0.1 m/s.
+  Swarm with_default(params, make_state({{0, 0}}));
+  const Users nobody;
+  with_default.evaluate(nobody, 0.0);
+  with_default.advance(0.1);
+  EXPECT_NEAR(with_default.state().velocities_mps(0, 0), 0.1, 1e-12);
+  params.control.options["test_constant_push"]["accel_mps2"] = 3.0;
+  Swarm with_key(params, make_state({{0, 0}}));
+  with_key.evaluate(nobody, 0.0);
+  with_key.advance(0.1);
+  EXPECT_NEAR(with_key.state().velocities_mps(0, 0), 0.3, 1e-12);
+  EXPECT_EQ(with_key.state().velocities_mps(1, 0), 0.0);
+}
+
+TEST(Registry, OwnKeysAreCheckedByTheirDeclarationWhicheverControllerIsSelected) {
+  SwarmParams params;  // mode qos: the push's keys are still checked (a sweep mixes modes)
+  params.control.options["test_constant_push"]["accel_mps2"] = 11.0;
+  try {
+    params.validate();
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("control.test_constant_push.accel_mps2 = 11.0: must be in [0.0, 10.0]"),
+              std::string::npos)
+        << e.what();
+  }
+  params.control.options["test_constant_push"] = {{"accel_mps2", std::string("fast")}};
+  EXPECT_THROW(params.validate(), std::invalid_argument);
+  params.control.options["test_constant_push"] = {{"acel_mps2", 2.0}};
+  try {
+    params.validate();
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("its keys: accel_mps2"), std::string::npos) << e.what();
+  }
+  params.control.options.clear();
+  params.control.options["nosuch"]["x"] = 1.0;
+  EXPECT_THROW(params.validate(), std::invalid_argument);
+  params.control.options.clear();
+  params.control.options["test_constant_push"]["accel_mps2"] = std::int64_t{2};  // an integer is a number
+  EXPECT_NO_THROW(params.validate());
+}
+
+TEST(Registry, BuiltInKeysAreBoundToTheirParameterFields) {
+  const ControllerInfo* kmeans = find_controller("kmeans");
+  const ControllerKey* key = find_key(*kmeans, "replan_interval_s");
+  ASSERT_NE(key, nullptr);
+  SwarmParams params;
+  key->set(params, 4.0);
+  EXPECT_EQ(params.kmeans.replan_interval_s, 4.0);
+  EXPECT_EQ(std::get<double>(key->get(params)), 4.0);
+  EXPECT_EQ(key->default_text(), "10.0");
+  const ControllerKey* attraction = find_key(*find_controller("qos"), "attraction");
+  attraction->set(params, std::string("constant"));
+  EXPECT_EQ(params.qos.attraction, AttractionWeight::constant);
+  EXPECT_THROW((void)attraction->checked(std::string("strong"), "control.attraction"), std::invalid_argument);
+}
+
+// A controller that returns what it is told to, for the swarm's checks.
+class Scripted : public Controller {
+ public:
+  Eigen::Matrix2Xd input;
+  std::vector<ChannelSwitch> requests;
+  std::vector<double> channel_times_s, control_times_s;
+  std::vector<Eigen::Matrix2Xd> seen_positions_m;
+  void choose_channels(const ControlView& view, std::vector<ChannelSwitch>& switches) override {
+    channel_times_s.push_back(view.time_s);
+    seen_positions_m.push_back(view.state.positions_m);
+    switches = requests;
+  }
+  void control(const ControlView& view, ControlTerms& out) override {
+    control_times_s.push_back(view.time_s);
+    seen_positions_m.push_back(view.state.positions_m);
+    out.total = input;
+  }
+};
+
+struct ScriptedSwarm {
+  Scripted* controller;
+  Swarm swarm;
+};
+
+ScriptedSwarm scripted_swarm(int uavs, int channels = 2) {
+  auto controller = std::make_unique<Scripted>();
+  Scripted* raw = controller.get();
+  raw->input = Eigen::Matrix2Xd::Zero(2, uavs);
+  SwarmParams params;
+  params.radio.channels = channels;
+  Eigen::Matrix2Xd at(2, uavs);
+  for (int i = 0; i < uavs; ++i) at.col(i) = Eigen::Vector2d(100.0 * i, 0.0);
+  return {raw, Swarm(params, SwarmState::at_rest(at), std::move(controller))};
+}
+
+std::string error_of_one_step(Swarm& swarm) {
+  const Users nobody;
+  try {
+    swarm.evaluate(nobody, 1.0);
+    swarm.advance(0.1);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SwarmChecksTheController, BothCallsSeeTheSameFrozenStateBeforeAnyoneMoves) {
+  auto [controller, swarm] = scripted_swarm(2);
+  controller->input.col(0) = Eigen::Vector2d(2.0, 0.0);
+  const Users nobody;
+  for (int step = 0; step < 3; ++step) {
+    swarm.evaluate(nobody, 0.1 * step);
+    swarm.advance(0.1);
+  }
+  EXPECT_EQ(controller->channel_times_s, controller->control_times_s);
+  ASSERT_EQ(controller->seen_positions_m.size(), 6u);
+  for (std::size_t k = 0; k < 6; k += 2) EXPECT_EQ(controller->seen_positions_m[k], controller->seen_positions_m[k + 1]);
+  EXPECT_GT(swarm.state().positions_m(0, 0), 0.0);  // and its input was integrated
+}
+
+TEST(SwarmChecksTheController, AWrongShapeIsRefusedNamingTheController) {
+  auto [controller, swarm] = scripted_swarm(3);
+  controller->input = Eigen::Matrix2Xd::Zero(2, 2);
+  EXPECT_NE(error_of_one_step(swarm).find("returned a control input of 2 x 2, not 2 x 3"), std::string::npos);
+}
+
+TEST(SwarmChecksTheController, ANonFiniteInputOfAnAliveUavIsRefusedAFailedUavsIsIgnored) {
+  auto [controller, swarm] = scripted_swarm(2);
+  controller->input(0, 1) = std::nan("");
+  EXPECT_NE(error_of_one_step(swarm).find("non-finite control input for UAV 1"), std::string::npos);
+  swarm.fail({1});
+  EXPECT_EQ(error_of_one_step(swarm), "");
+  EXPECT_EQ(swarm.state().positions_m.col(1), Eigen::Vector2d(100.0, 0.0));
+}
+
+TEST(SwarmChecksTheController, SwitchesToAFailedUavOrAChannelOutOfRangeAreRefused) {
+  auto [controller, swarm] = scripted_swarm(2, 2);
+  controller->requests = {{0, 0, 2, 1.0}};
+  EXPECT_NE(error_of_one_step(swarm).find("to channel 2, outside [0, radio.channels = 2)"), std::string::npos);
+  controller->requests = {{5, 0, 1, 1.0}};
+  EXPECT_NE(error_of_one_step(swarm).find("UAV 5, which does not exist"), std::string::npos);
+  swarm.fail({1});
+  controller->requests = {{1, 0, 1, 1.0}};
+  EXPECT_NE(error_of_one_step(swarm).find("UAV 1, which has failed"), std::string::npos);
+  controller->requests = {{0, 0, 1, 1.0}};
+  EXPECT_EQ(error_of_one_step(swarm), "");
+  EXPECT_EQ(swarm.state().channels[0], 1);  // applied in advance()
+}
+
+TEST(ChannelSwitchingController, AddsExactlyAlgorithm1sDecisionsToAnyController) {
+  // A premium user far below target whose rate never improves, served by UAV 0 on channel 0.
+  Users users = make_users({{0, 0, P, 100}});
+  SwarmState state = make_state({{0, 0}, {150, 0}});
+  Association association;
+  association.serving_uav = {0};
+  association.nearest_uav = {0};
+  association.candidates = {1, 0};
+  association.served = {1, 0};
+  UserQos qos;
+  qos.rate_mbps = {10.0};
+  qos.satisfied = {0};
+  qos.sinr_db = {0.0};
+  const SwarmParams params;
+  ChannelSwitchingController wrapped(std::make_unique<StaticController>(), params.channel_switching, 2);
+  ChannelSwitcher bare(2, params.channel_switching);
+  int switched = 0;
+  for (int step = 0; step <= 100; ++step) {
+    const double t = 0.1 * step;
+    const ControlView view{t, t, users, state, association, qos, params.fleet, params.dynamics, params.radio, 1};
+    std::vector<ChannelSwitch> from_wrapped;
+    wrapped.choose_channels(view, from_wrapped);
+    const std::vector<ChannelSwitch> from_bare = bare.decide(t, users, association, qos, 2, state);
+    ASSERT_EQ(from_wrapped.size(), from_bare.size()) << t;
+    for (std::size_t k = 0; k < from_bare.size(); ++k) {
+      EXPECT_EQ(from_wrapped[k].uav, from_bare[k].uav);
+      EXPECT_EQ(from_wrapped[k].to_channel, from_bare[k].to_channel);
+    }
+    switched += static_cast<int>(from_wrapped.size());
+    apply_switches(from_wrapped, state);
+    ControlTerms terms;
+    terms.reset(2);
+    wrapped.control(view, terms);
+    EXPECT_EQ(terms.total.norm(), 0.0);  // the inner (static) controller's input, untouched
+  }
+  EXPECT_EQ(switched, 1);
+  EXPECT_EQ(state.channels[0], 1);
+}
+
+TEST(ChannelSwitchingController, TheRegisteredQosControllerIsThePapersWrappedInAlgorithm1) {
+  const SwarmParams params;
+  const std::unique_ptr<Controller> qos = make_controller(params, 3);
+  const auto* wrapped = dynamic_cast<const ChannelSwitchingController*>(qos.get());
+  ASSERT_NE(wrapped, nullptr);
+  EXPECT_NE(dynamic_cast<const QosController*>(&wrapped->inner()), nullptr);
+}
+
+TEST(UsersInRange, AreThoseWithinTheHorizontalReachOfEachAliveUavInIndexOrder) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coord(-600.0, 600.0);
+  Users users;
+  users.positions_m.resize(2, 400);
+  for (int k = 0; k < 400; ++k) {
+    users.positions_m.col(k) = Eigen::Vector2d(coord(rng), coord(rng));
+    users.classes.push_back(k % 3 == 0 ? P : R);
+    users.target_rate_mbps.push_back(10.0);
+  }
+  SwarmState state = make_state({{0, 0}, {300, 300}, {-400, 100}});
+  state.alive[2] = 0;
+  const FleetParams fleet;  // r = 300 m at H = 100 m: a horizontal reach of sqrt(300² − 100²) = 282.8 m
+  const UsersInRange in_range = users_in_range(users, state, fleet);
+  const double reach_m = std::sqrt(300.0 * 300.0 - 100.0 * 100.0);
+  for (int i = 0; i < 3; ++i) {
+    std::vector<int> expected;
+    for (int k = 0; k < 400; ++k)
+      if (state.alive[static_cast<std::size_t>(i)] && (users.positions_m.col(k) - state.positions_m.col(i)).norm() <= reach_m)
+        expected.push_back(k);
+    const std::vector<int> got(in_range.users.begin() + in_range.offsets[static_cast<std::size_t>(i)],
+                               in_range.users.begin() + in_range.offsets[static_cast<std::size_t>(i) + 1]);
+    EXPECT_EQ(got, expected) << "UAV " << i;
+    EXPECT_EQ(in_range.count(i), static_cast<int>(expected.size()));
+  }
+  EXPECT_GT(in_range.count(0), 10);
+  EXPECT_EQ(in_range.count(2), 0);  // failed
 }
 
 }  // namespace
