@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 const std::string walk_scenario = fixture("scenarios/walk.toml").string();
 
-// The colours libtraci_source.cpp / sumo_coupling.inc draw UAV markers in: by channel, and failed.
+// The colours libtraci_source.cpp draws UAV markers in: by channel, and failed.
 const std::vector<std::string> channel_colours{"0,114,178",  "213,94,0",   "0,158,115", "204,121,167",
                                                "230,159,0",  "86,180,233", "148,103,189", "140,86,75"};
 const std::string failed_colour = "170,170,170";

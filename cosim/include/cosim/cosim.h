@@ -7,10 +7,11 @@
 ///     OUT/crowd/ ← the route files crowd keys change (route_overrides.h), for SUMO to load instead
 ///     source ← open SUMO (libsumo in this process; with --gui a sumo-gui process through libtraci, the
 ///              same coupling code), or fixed users from a CSV (any PersonSource works)
+///     live   ← source.live_view()                # --gui only (sumo-gui draws); else none (nullptr)
 ///     swarm  ← Swarm(model, initial placement); failures ← FailureSchedule(events, seed)
 ///     step SUMO alone for run.warmup_s; t0 ← source.time  # the swarm's start
 ///     while source.time − t0 < run.duration_s:
-///         source.show(newest published view)     # --gui only, if one came since: POIs and polygons,
+///         live.show(newest published view)       # --gui only, if one came since: POIs and polygons,
 ///                                                #   drawn with SUMO's next frame; never read back
 ///         source.step()                          # SUMO advances to t = t0 + kΔ
 ///         crowd.update(source)                   # read every walking person at t; new ids → dense
@@ -28,7 +29,7 @@
 ///                                                #   channels, alive) and served premium users
 ///             swarm.advance(h)                   # control from the frozen state → integrate
 ///     end_time ← source.time
-///     source.finish_view(view of the last t)     # --gui only: draw it, frame it, --screenshot (steps
+///     live.finish_view(view of the last t)       # --gui only: draw it, frame it, --screenshot (steps
 ///                                                #   sumo-gui on: its screenshots come after a step)
 ///     recorder.complete(summary)                 # CSVs renamed, summary.json written last (whole-run
 ///                                                #   and converged-window averages, docs/outputs.md)
@@ -39,7 +40,7 @@
 /// the outputs are byte for byte those of the sequential loop above. SUMO (libsumo, libtraci) is called
 /// from the first thread only: a view published by the swarm thread waits in a one-slot mailbox that the
 /// SUMO thread empties before each step, so the UAVs drawn trail the persons drawn by one to three steps;
-/// a view not taken before the next is published is dropped, and so is any the source draws no time for
+/// a view not taken before the next is published is dropped, and so is any the live view draws no time for
 /// (sumo-gui draws at most 25 a second of wall time). Views only ever flow from the swarm to SUMO, which
 /// is why a run with --gui writes the same CSVs as one without.
 ///
@@ -47,6 +48,7 @@
 /// frame), swarm (its stages), recording and, with --gui, drawing; swarm and recording overlap SUMO.
 
 #include "cosim/crowd.h"
+#include "cosim/live_view.h"
 #include "cosim/person_source.h"
 #include "cosim/recorder.h"
 #include "cosim/scenario.h"
@@ -86,7 +88,8 @@ using ProgressCallback = std::function<void(const Progress&)>;
 [[nodiscard]] std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir,
                                                                const std::optional<GuiOptions>& gui = std::nullopt);
 
-/// Runs `scenario` against `source` (from open_person_source, or any PersonSource), writing outputs to `out_dir`.
+/// Runs `scenario` against `source` (from open_person_source, or any PersonSource), writing outputs to `out_dir`;
+/// draws the swarm in `source.live_view()` when it has one.
 /// Returns the summary written to summary.json. On any error, writes a failed summary and rethrows.
 /// A run without crowd keys removes the crowd/ folder an earlier run left in `out_dir`.
 nlohmann::json run_cosimulation(const Scenario& scenario, PersonSource& source, const std::filesystem::path& out_dir,

@@ -1,8 +1,10 @@
 #pragma once
 /// @file live_view.h
-/// What a live view of the co-simulation (`uavcosim run … --gui`: the swarm drawn in a running sumo-gui)
-/// is asked to show, and how it is started. A PersonSource that is a live view (open_sumo_gui,
-/// person_source.h) draws the SwarmViews the co-simulation hands it; every other source ignores them.
+/// A live view of the co-simulation (`uavcosim run … --gui`: the swarm drawn in a running sumo-gui): what
+/// it is asked to show, how it is started, and the interface the co-simulation loop draws through.
+/// The view is not the source of persons: a PersonSource yields persons, and the one source that also
+/// shows them (open_sumo_gui, person_source.h) hands out its LiveView (PersonSource::live_view); every
+/// other source has none, and the loop then publishes no views.
 /// Nothing here feeds back into the co-simulation: a run with a live view writes the same CSVs.
 
 #include <Eigen/Core>
@@ -27,9 +29,9 @@ struct SwarmView {
   Eigen::Matrix2Xd link_users_m;
 };
 
-/// What a source wants of the co-simulation's swarm side.
+/// What a live view wants of the co-simulation's swarm side.
 struct ViewRequest {
-  bool swarm = false;          ///< Hand it a SwarmView after every recorded step (PersonSource::show).
+  bool swarm = false;          ///< Hand it a SwarmView after every recorded step (LiveView::show).
   bool premium_links = false;  ///< Fill SwarmView::link_uavs / link_users_m.
 };
 
@@ -54,6 +56,28 @@ struct ViewRecord {
   std::string screenshot;       ///< The file asked for, "" for none.
   bool screenshot_written = false;
   std::string screenshot_error;  ///< Why it was not written, "" when it was (or none was asked for).
+};
+
+/// What the co-simulation loop draws through (cosim.h documents when each is called). The loop calls it
+/// from the thread that calls SUMO, and only ever hands it copies of the swarm: a view cannot change a
+/// run's outputs.
+class LiveView {
+ public:
+  virtual ~LiveView() = default;
+  LiveView() = default;
+  LiveView(const LiveView&) = delete;
+  LiveView& operator=(const LiveView&) = delete;
+
+  /// What the view wants of the swarm side.
+  [[nodiscard]] virtual ViewRequest view_request() const = 0;
+  /// Draws `view` (the swarm at a recorded time) over SUMO's persons; it appears with the next step.
+  virtual void show(const SwarmView& view) = 0;
+  /// Once, after the last step: draws `view` (the last recorded one) and saves the screenshot asked for.
+  /// May step SUMO further (sumo-gui writes a screenshot after the next step): read the source's time_s()
+  /// first. A screenshot that could not be written is reported by view_record(), not thrown.
+  virtual void finish_view(const SwarmView& view) = 0;
+  /// What the view did (summary.json `gui`).
+  [[nodiscard]] virtual ViewRecord view_record() const = 0;
 };
 
 }  // namespace cosim

@@ -4,9 +4,10 @@
 ///
 /// Why an interface: libsumo (in-process) and libtraci (a socket to a running `sumo-gui`) expose the same
 /// API, so the co-simulation talks to this interface and never to either library. The SUMO side is one
-/// piece of code, `cosim/src/sumo_coupling.inc`, compiled twice: once by `libsumo_source.cpp` (the only
-/// translation unit that includes libsumo) against namespace `libsumo`, once by `libtraci_source.cpp`
-/// against namespace `libtraci`; each adds only how SUMO is started and stopped.
+/// piece of code, `cosim/src/sumo/sumo_coupling.inc`, compiled twice: once by `libsumo_source.cpp` (the
+/// only translation unit that includes libsumo) against namespace `libsumo`, once by `libtraci_source.cpp`
+/// against namespace `libtraci`; each adds how SUMO is started and stopped, and libtraci_source.cpp the
+/// live view that draws the swarm in sumo-gui (live_view.h).
 /// Fixed users from a CSV file are one more source without SUMO (`static_source.h`);
 /// `open_person_source` (cosim.h) opens the one a scenario names.
 /// libsumo holds one simulation per process: `open_libsumo` refuses a second while one is open.
@@ -72,17 +73,9 @@ class PersonSource {
   /// e.g. "SUMO 1.15.0".
   [[nodiscard]] virtual std::string version() const = 0;
 
-  // A live view (open_sumo_gui) draws the swarm; every other source keeps these defaults, which do nothing.
-  /// What the source wants of the swarm side: nothing, unless it is a live view.
-  [[nodiscard]] virtual ViewRequest view_request() const { return {}; }
-  /// Draws `view` (the swarm at a recorded time) over SUMO's persons; it appears with the next step.
-  virtual void show(const SwarmView& /*view*/) {}
-  /// Once, after the last step: draws `view` (the last recorded one) and saves the screenshot asked for.
-  /// May step SUMO further (sumo-gui writes a screenshot after the next step): read time_s() first.
-  /// A screenshot that could not be written is reported by view_record(), not thrown.
-  virtual void finish_view(const SwarmView& /*view*/) {}
-  /// What the live view did (summary.json `gui`); nullopt when the source is no live view.
-  [[nodiscard]] virtual std::optional<ViewRecord> view_record() const { return std::nullopt; }
+  /// The live view that shows this source's persons (open_sumo_gui: sumo-gui draws the swarm over
+  /// them), or nullptr, the default: a source only yields persons. The view lives as long as the source.
+  [[nodiscard]] virtual LiveView* live_view() { return nullptr; }
 };
 
 /// Loads `launch.config` in this process's libsumo. Throws SumoError (with SUMO's message) when SUMO
@@ -92,7 +85,7 @@ std::unique_ptr<PersonSource> open_libsumo(const SumoLaunch& launch);
 
 /// Starts `gui.program` (sumo-gui) on `launch` (the same options open_libsumo gives libsumo, plus
 /// `--start --quit-on-end`, a free `--remote-port`, a view settings file, `--delay`) and attaches to it
-/// through libtraci: a live view that draws the swarm (show). Before that it loads `launch` once in this
+/// through libtraci: its live_view() draws the swarm (LiveView::show). Before that it loads `launch` once in this
 /// process's libsumo, because sumo-gui answers a configuration it refuses with a dialog and waits: so a
 /// refused configuration throws the same SumoError as open_libsumo.
 /// Throws SumoError when there is no X display (DISPLAY unset, its X server silent for 2 s, or sumo-gui

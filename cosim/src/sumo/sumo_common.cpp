@@ -1,4 +1,4 @@
-#include "sumo_common.h"
+#include "sumo/sumo_common.h"
 
 #include <fmt/format.h>
 

@@ -1,55 +1,75 @@
-// -*- C++ -*-
-/// @file sumo_coupling.inc
-/// The SUMO side of the co-simulation, written once against `sumo_api::` and compiled twice:
-/// libsumo_source.cpp includes it after `<libsumo/libsumo.h>` with `namespace sumo_api = ::libsumo;`,
-/// libtraci_source.cpp after `<libsumo/libtraci.h>` with `namespace sumo_api = ::libtraci;`. (One
-/// translation unit cannot include both libraries: they share their headers and differ only in the
-/// namespace.) Each includer puts it in its own anonymous namespace inside `cosim`, so the two compiled
-/// `SumoCoupling` classes are distinct, and derives from it only how SUMO is started and stopped.
+/// @file libtraci_source.cpp
+/// A live view: PersonSource over libtraci, attached to a sumo-gui process (sumo_gui_process.h), and the
+/// LiveView that draws the swarm in it. What SUMO is asked for persons is sumo_coupling.inc, compiled here
+/// against namespace `libtraci` (and in libsumo_source.cpp against `libsumo`); this file adds connecting
+/// to sumo-gui and drawing the swarm, which no other translation unit compiles.
 ///
-/// Everything else SUMO is asked is here: stepping, reading persons and their vTypes, and drawing the
-/// swarm in a live view (POIs and polygons; GUI calls for framing and the screenshot). Things SUMO 1.15
-/// does that shape it (/work/shared/notes/libsumo-1.15-facts.md):
-/// - Calls before load / after close throw SUMO's `ProcessError`, whose header is not installed, and
-///   libtraci throws `tcpip::SocketException` when sumo-gui is gone: every call catches std::exception and
-///   rethrows SumoError, with what the derived class knows of the cause (failure_context()).
-/// - Reading persons: in libsumo plain getters beat subscriptions (0.06 ms at 600 walkers); over TraCI a
-///   getter is a ~33 µs round trip per person, and per-person VAR_POSITION subscriptions (their results
-///   come with the step's answer) are 20x cheaper. Both ways give the same values in SUMO's order.
+/// Things sumo-gui and libtraci 1.15 do that shape this file (/work/shared/notes/libsumo-1.15-facts.md,
+/// and checked here under Xvfb):
+/// - libsumo's own GUI mode is experimental in 1.15 (cannot start twice, exits the process without a
+///   display), so sumo-gui runs as its own process with `--remote-port` and libtraci attaches to it.
+/// - Without `--start` sumo-gui waits for a click; without `--quit-on-end` its window stays after close().
+/// - A missing or dying server kills a libtraci client with SIGPIPE (exit 141) unless SIGPIPE is
+///   ignored; libtraci's own retries print to stdout and wait 1 s each. So SIGPIPE is ignored and the
+///   connection is retried here, 0 retries per init(), checking all the while that sumo-gui still runs.
+/// - With no display sumo-gui exits at once ("FXApp::openDisplay: unable to open display"). DISPLAY is
+///   checked, and its X server asked for a greeting, before anything starts.
+/// - sumo-gui answers a configuration it cannot load with a dialog and waits, silently (nothing on
+///   stdout, stderr or its error log): so the configuration is first loaded once in libsumo, which
+///   gives the same error messages as a run without --gui.
 /// - POI width/height are ignored without an image: marker size comes from the view settings file
-///   (libtraci_source.cpp). A filled polygon on a high layer hides roads and persons: coverage is filled
+///   (view_settings). A filled polygon on a high layer hides roads and persons: coverage is filled
 ///   at layer -1 and outlined above; outlines repeat their first point.
 /// - GUI::screenshot is written after the next step; the first call after a step waits for its frame;
 ///   a boundary set while sumo-gui draws is now and then lost (checked here, and retried).
-///
-/// Include it at file scope, after the library's header and after declaring the alias in the anonymous
-/// namespace it fills:
-///
-///     #include <libsumo/libtraci.h>
-///     namespace cosim { namespace { namespace sumo_api = ::libtraci; } }
-///     #include "sumo_coupling.inc"
 
-#include <algorithm>
-#include <array>
-#include <chrono>
-#include <cmath>
-#include <cstdint>
-#include <exception>
-#include <limits>
-#include <optional>
-#include <string>
-#include <system_error>
-#include <thread>
-#include <utility>
-#include <vector>
-
-#include <fmt/format.h>
-
+#include "cosim/live_view.h"
 #include "cosim/person_source.h"
-#include "sumo_common.h"
+#include "sumo/sumo_common.h"
+#include "sumo/sumo_gui_process.h"
+
+#include <libsumo/libtraci.h>
 
 namespace cosim {
 namespace {
+namespace sumo_api = ::libtraci;
+}  // namespace
+}  // namespace cosim
+#include "sumo/sumo_coupling.inc"
+
+#include <fmt/format.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <system_error>
+#include <thread>
+
+namespace cosim {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::describe_status;
+using detail::free_port;
+using detail::GuiProcess;
+using detail::kDisplayHint;
+using detail::require_display;
+using detail::tail_of;
+
+/// True while a TraciSource exists in this process (it uses libtraci's one default connection).
+std::atomic<bool> g_traci_open{false};
 
 /// The channel colours of UAV markers and their coverage, by channel (cycling beyond eight): the
 /// Okabe–Ito palette without its yellow and black (SUMO's persons and roads), plus purple and brown.
@@ -64,87 +84,87 @@ constexpr std::array<std::array<int, 3>, 8> kChannelColours{{{0, 114, 178},
 /// Failed UAVs: a grey no sidewalk or road of SUMO's default scheme uses.
 constexpr std::array<int, 3> kFailedColour{170, 170, 170};
 
-class SumoCoupling : public PersonSource {
- protected:
-  /// Appended to a failed call's message: what the derived class knows of the cause (e.g. that
-  /// sumo-gui has exited). Empty by default.
-  [[nodiscard]] virtual std::string failure_context() const { return {}; }
+/// The view settings sumo-gui loads (`-g`): a white background; UAV markers a constant size on screen
+/// whatever the zoom, labelled with their id; persons a constant size too.
+std::string view_settings(double delay_ms) {
+  std::string xml = "<viewsettings>\n";
+  xml += "    <scheme name=\"uavcosim\">\n";
+  xml += "        <background backgroundColor=\"white\" showGrid=\"0\"/>\n";
+  xml += "        <persons person_minSize=\"1.00\" person_exaggeration=\"1.00\" person_constantSize=\"1\"/>\n";
+  xml += "        <pois poi_minSize=\"0.00\" poi_exaggeration=\"1.20\" poi_constantSize=\"1\" poiDetail=\"24\"";
+  xml += " poiName_show=\"1\" poiName_size=\"40.00\" poiName_color=\"0,0,0\" poiName_bgColor=\"0,0,0,0\"";
+  xml += " poiName_constantSize=\"1\" poiType_show=\"0\"/>\n";
+  xml += "        <polys poly_minSize=\"0.00\" poly_exaggeration=\"1.00\" poly_constantSize=\"0\"";
+  xml += " polyName_show=\"0\" polyType_show=\"0\"/>\n";
+  xml += "    </scheme>\n";
+  xml += fmt::format("    <delay value=\"{}\"/>\n", delay_ms);
+  xml += "</viewsettings>\n";
+  return xml;
+}
 
-  /// Runs one SUMO call, turning any exception (TraCIException, SUMO's uninstalled ProcessError, a
-  /// socket error) into SumoError.
-  template <class Call>
-  decltype(auto) call(const char* what, Call&& sumo_call) const {
-    try {
-      return std::forward<Call>(sumo_call)();
-    } catch (const std::exception& e) {
-      throw SumoError(fmt::format("SUMO {} failed: {}{}", what, e.what(), failure_context()));
+// The libtraci source that is also the live view: sumo-gui draws the swarm over its persons.
+class TraciSource final : public SumoCoupling, public LiveView {
+ public:
+  TraciSource() : SumoCoupling(Reading::subscriptions) {
+    if (g_traci_open.exchange(true)) {
+      throw std::logic_error("open_sumo_gui: a sumo-gui connection is already open in this process");
+    }
+  }
+  ~TraciSource() override {
+    if (connected_) close_quietly();
+    process_.reset();  // waits for sumo-gui to quit
+    std::error_code ec;
+    if (!folder_.empty()) fs::remove_all(folder_, ec);
+    g_traci_open.store(false);
+  }
+  TraciSource(const TraciSource&) = delete;
+  TraciSource& operator=(const TraciSource&) = delete;
+
+  void start(const SumoLaunch& launch, const GuiOptions& gui) {
+    enable_view(gui);
+    // A folder of our own for the view settings and sumo-gui's output, removed with this object.
+    std::string pattern = (fs::temp_directory_path() / "uavcosim-gui-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw SumoError(fmt::format("cannot create a folder in {}: {}", fs::temp_directory_path().string(), std::strerror(errno)));
+    folder_ = pattern;
+    log_ = folder_ / "sumo-gui.log";
+
+    std::vector<std::string> args = detail::sumo_arguments(launch);
+    const int port = free_port();
+    args.insert(args.end(), {"--start", "--quit-on-end", "--remote-port", std::to_string(port), "--delay",
+                             fmt::format("{}", gui.delay_ms)});
+    if (!detail::sets_option(launch.extra_args, "window-size")) args.insert(args.end(), {"--window-size", "1280,900"});
+    // A view settings file of the user's (extra_args) wins over ours.
+    const bool own_settings = detail::sets_option(launch.extra_args, "gui-settings-file") ||
+                              std::find(launch.extra_args.begin(), launch.extra_args.end(), "-g") != launch.extra_args.end();
+    if (!own_settings) {
+      const fs::path settings = folder_ / "view.xml";
+      std::ofstream(settings) << view_settings(gui.delay_ms);
+      args.insert(args.end(), {"-g", settings.string()});
+    }
+    process_ = std::make_unique<GuiProcess>(gui.program, args, log_);
+    connect(port, gui);
+    loaded();
+  }
+
+  [[nodiscard]] LiveView* live_view() override { return this; }
+
+  /// Reads the persons as every SUMO source does, and keeps their bounding box: the screenshot is
+  /// framed on the crowd and the UAVs.
+  void read_persons(std::vector<std::string>& ids, Eigen::Matrix2Xd& positions_m) override {
+    SumoCoupling::read_persons(ids, positions_m);
+    if (positions_m.cols() > 0) {
+      crowd_min_m_ = positions_m.rowwise().minCoeff();
+      crowd_max_m_ = positions_m.rowwise().maxCoeff();
+      crowd_seen_ = true;
     }
   }
 
- public:
-  /// How read_persons() reads positions (see the file comment).
-  enum class Reading { getters, subscriptions };
-
-  void step() override {
-    call("step", [] { sumo_api::Simulation::step(); });
-  }
-  [[nodiscard]] double time_s() const override {
-    return call("getTime", [] { return sumo_api::Simulation::getTime(); });
-  }
-  [[nodiscard]] double step_length_s() const override { return step_length_s_; }
-  [[nodiscard]] int expected_remaining() const override {
-    return call("getMinExpectedNumber", [] { return sumo_api::Simulation::getMinExpectedNumber(); });
-  }
-
-  void read_persons(std::vector<std::string>& ids, Eigen::Matrix2Xd& positions_m) override {
-    call("reading persons", [&] {
-      ids = sumo_api::Person::getIDList();
-      const auto n = static_cast<Eigen::Index>(ids.size());
-      if (positions_m.cols() != n) positions_m.resize(2, n);  // Keeps the buffer while the count holds.
-      if (reading_ == Reading::getters) {
-        for (Eigen::Index i = 0; i < n; ++i) {
-          // z is INVALID_DOUBLE_VALUE on 2-D networks; the swarm's users stand on the ground anyway.
-          const libsumo::TraCIPosition p = sumo_api::Person::getPosition(ids[static_cast<std::size_t>(i)]);
-          positions_m(0, i) = p.x;
-          positions_m(1, i) = p.y;
-        }
-      } else {
-        read_subscribed(ids, positions_m);
-      }
-      if (drawing_ && n > 0) {
-        crowd_min_m_ = positions_m.rowwise().minCoeff();
-        crowd_max_m_ = positions_m.rowwise().maxCoeff();
-        crowd_seen_ = true;
-      }
-    });
-  }
-
-  [[nodiscard]] std::string type_of(const std::string& person_id) override {
-    return call("Person.getTypeID", [&] { return sumo_api::Person::getTypeID(person_id); });
-  }
-
-  [[nodiscard]] std::optional<std::string> type_parameter(const std::string& type_id,
-                                                          const std::string& key) override {
-    std::string value =
-        call("VehicleType.getParameter", [&] { return sumo_api::VehicleType::getParameter(type_id, key); });
-    // SUMO answers "" for a missing key, so an explicitly empty value counts as missing too.
-    if (value.empty()) return std::nullopt;
-    return value;
-  }
-
-  [[nodiscard]] std::string version() const override {
-    return call("getVersion", [] { return sumo_api::Simulation::getVersion().second; });
-  }
-
-  [[nodiscard]] ViewRequest view_request() const override {
-    if (!drawing_) return {};
-    return {true, gui_.links};
-  }
+  [[nodiscard]] ViewRequest view_request() const override { return {true, gui_.links}; }
 
   /// Draws `view`, at most every kMinDrawInterval of wall time (sumo-gui may step 100 times a second;
   /// each call to it costs a round trip that waits for its drawing): views in between are dropped.
   void show(const SwarmView& view) override {
-    if (!drawing_) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_draw_ < kMinDrawInterval) return;
     last_draw_ = now;
@@ -152,7 +172,6 @@ class SumoCoupling : public PersonSource {
   }
 
   void finish_view(const SwarmView& view) override {
-    if (!drawing_) return;
     try {
       last_draw_ = {};  // the last view is always drawn
       show(view);
@@ -163,17 +182,53 @@ class SumoCoupling : public PersonSource {
     }
   }
 
-  [[nodiscard]] std::optional<ViewRecord> view_record() const override {
-    if (!drawing_) return std::nullopt;
-    return record_;
-  }
+  [[nodiscard]] ViewRecord view_record() const override { return record_; }
 
  protected:
-  explicit SumoCoupling(Reading reading) : reading_(reading) {}
+  [[nodiscard]] std::string failure_context() const override {
+    if (!process_) return {};
+    // The socket closes a moment before the process can be reaped: give it half a second.
+    const std::optional<int> status = process_->wait_exit(500);
+    if (!status) return {};  // SUMO's own message says it all
+    std::string text = fmt::format("; {} (pid {}) {}{}", program(), process_->pid(), describe_status(*status),
+                                   WIFEXITED(*status) && WEXITSTATUS(*status) == 0 ? " (was its window closed?)" : "");
+    const std::string output = tail_of(log_, 5);
+    if (!output.empty()) text += fmt::format(", its last output:\n{}", output);
+    return text;
+  }
+
+ private:
+  [[nodiscard]] const std::string& program() const { return program_; }
+
+  void connect(int port, const GuiOptions& gui) {
+    program_ = gui.program;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(gui.startup_timeout_s);
+    for (;;) {
+      if (const std::optional<int> status = process_->wait_exit(0)) {
+        const std::string output = tail_of(log_, 8);
+        const bool display = output.find("display") != std::string::npos;
+        throw SumoError(fmt::format("{} {} before it accepted the connection{}{}{}", gui.program, describe_status(*status),
+                                    output.empty() ? "" : ":\n", output,
+                                    display ? fmt::format("\n{}", kDisplayHint) : std::string()));
+      }
+      try {
+        // 0 retries: libtraci's own retries print to stdout and sleep a second each.
+        sumo_api::Simulation::init(port, 0, "localhost");
+        connected_ = true;
+        return;
+      } catch (const std::exception&) {  // not listening yet
+      }
+      if (std::chrono::steady_clock::now() > deadline) {
+        process_->stop();
+        throw SumoError(fmt::format("{} did not accept a connection on port {} within {:g} s", gui.program, port,
+                                    gui.startup_timeout_s));
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
 
   /// Makes this source a live view that draws the swarm (show) as `gui` asks.
   void enable_view(const GuiOptions& gui) {
-    drawing_ = true;
     gui_ = gui;
     record_.program = gui.program;
     record_.delay_ms = gui.delay_ms;
@@ -181,21 +236,6 @@ class SumoCoupling : public PersonSource {
     record_.screenshot = gui.screenshot.string();
   }
 
-  /// Once SUMO has loaded: reads its step length.
-  void loaded() {
-    step_length_s_ = call("getDeltaT", [] { return sumo_api::Simulation::getDeltaT(); });
-  }
-
-  /// Closes the simulation, ignoring SUMO's complaints (closing an unloaded libsumo may throw; a dead
-  /// sumo-gui's socket does).
-  static void close_quietly() noexcept {
-    try {
-      sumo_api::Simulation::close();
-    } catch (...) {  // NOLINT(bugprone-empty-catch): nothing to recover, the process is clean either way.
-    }
-  }
-
- private:
   /// Per UAV: what the view shows now, so that only changes are sent.
   struct Marker {
     double x = std::numeric_limits<double>::quiet_NaN();
@@ -206,30 +246,6 @@ class SumoCoupling : public PersonSource {
     double circle_x = 0.0;  // their centre
     double circle_y = 0.0;
   };
-
-  void read_subscribed(const std::vector<std::string>& ids, Eigen::Matrix2Xd& positions_m) {
-    // Results of earlier subscriptions arrived with the last step's answer; a person that is new
-    // here is subscribed (its results come from the next step on) and read once by a getter.
-    const libsumo::SubscriptionResults results = sumo_api::Person::getAllSubscriptionResults();
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      const auto col = static_cast<Eigen::Index>(i);
-      const auto found = results.find(ids[i]);
-      const libsumo::TraCIPosition* p = nullptr;
-      if (found != results.end()) {
-        const auto value = found->second.find(libsumo::VAR_POSITION);
-        if (value != found->second.end()) p = dynamic_cast<const libsumo::TraCIPosition*>(value->second.get());
-      }
-      if (p != nullptr) {
-        positions_m(0, col) = p->x;
-        positions_m(1, col) = p->y;
-      } else {
-        sumo_api::Person::subscribe(ids[i], {libsumo::VAR_POSITION});
-        const libsumo::TraCIPosition q = sumo_api::Person::getPosition(ids[i]);
-        positions_m(0, col) = q.x;
-        positions_m(1, col) = q.y;
-      }
-    }
-  }
 
   static libsumo::TraCIColor channel_colour(int channel, int alpha) {
     const auto& c = kChannelColours[static_cast<std::size_t>(channel) % kChannelColours.size()];
@@ -456,9 +472,10 @@ class SumoCoupling : public PersonSource {
     return Box{box.xmin - pad, box.ymin - pad, box.xmax + pad, box.ymax + pad};
   }
 
-  Reading reading_;
-  double step_length_s_ = 0.0;
-  bool drawing_ = false;
+  fs::path folder_, log_;
+  std::unique_ptr<GuiProcess> process_;
+  std::string program_;
+  bool connected_ = false;
   GuiOptions gui_;
   ViewRecord record_;
   std::vector<Marker> markers_;
@@ -471,4 +488,39 @@ class SumoCoupling : public PersonSource {
 };
 
 }  // namespace
+
+void check_sumo_gui(const GuiOptions& gui) {
+  // Negated so that NaN fails too.
+  if (!(gui.delay_ms >= 0.0 && gui.delay_ms <= 1e7))
+    throw std::invalid_argument(fmt::format("the GUI delay must be in [0, 1e7] ms, got {}", gui.delay_ms));
+  if (!(gui.startup_timeout_s > 0.0)) throw std::invalid_argument("the GUI startup timeout must be > 0 s");
+  if (!gui.screenshot.empty()) {
+    if (gui.screenshot.filename().empty() || !gui.screenshot.has_extension())
+      throw std::invalid_argument(
+          fmt::format("--screenshot {}: give a file name with an image extension (.png)", gui.screenshot.string()));
+    const fs::path folder = fs::absolute(gui.screenshot).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+      throw std::invalid_argument(
+          fmt::format("--screenshot {}: the folder {} does not exist", gui.screenshot.string(), folder.string()));
+  }
+  require_display();
+}
+
+std::unique_ptr<PersonSource> open_sumo_gui(const SumoLaunch& launch, const GuiOptions& gui) {
+  check_sumo_gui(gui);
+  detail::check_launch(launch);
+
+  // Ignored for the rest of the process: libtraci writes to a socket sumo-gui may have closed.
+  std::signal(SIGPIPE, SIG_IGN);
+  // sumo-gui answers a refused configuration with a dialog and waits: have libsumo refuse it first.
+  (void)open_libsumo(launch);
+
+  GuiOptions options = gui;
+  if (const char* program = std::getenv("UAVCOSIM_SUMO_GUI"); program != nullptr && *program != '\0') options.program = program;
+  auto source = std::make_unique<TraciSource>();
+  source->start(launch, options);
+  return source;
+}
+
 }  // namespace cosim

@@ -1,26 +1,17 @@
-#include "cosim/scenario.h"
+// The key table of scenario files (scenario_keys.h) and scenario_keys(), which documents it.
 
-#include "cosim/static_source.h"
-#include "toml_where.h"
+#include "scenario/scenario_keys.h"
 
-#include <fmt/format.h>
-#include <toml++/toml.h>
+#include "scenario/initial_placement.h"
 
 #include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <functional>
-#include <map>
-#include <random>
-#include <set>
-#include <sstream>
-#include <tuple>
+#include <limits>
+#include <stdexcept>
+#include <type_traits>
 
-namespace cosim {
-namespace {
+namespace cosim::detail {
 
 using nlohmann::json;
-using detail::where_of;
 
 [[noreturn]] void fail_at(const std::string& where, const std::string& section, const std::string& key,
                           const std::string& what) {
@@ -38,6 +29,8 @@ std::int64_t read_integer(const toml::node& node, const std::string& where, cons
   if (auto v = node.as_integer()) return v->get();
   fail_at(where, section, key, "must be an integer");
 }
+
+namespace {
 
 std::string read_text(const toml::node& node, const std::string& where, const std::string& section,
                       const std::string& key) {
@@ -58,13 +51,6 @@ std::vector<double> read_reals(const toml::node& node, const std::string& where,
   for (const toml::node& element : *array) values.push_back(read_real(element, where, section, key));
   return values;
 }
-
-// One key: how to read it into a Scenario and how to write it back for the resolved configuration.
-struct Binding {
-  ScenarioKey doc;
-  std::function<void(Scenario&, const toml::node&, const std::string& where)> read;
-  std::function<json(const Scenario&)> write;
-};
 
 template <class Field>
 Binding real(const char* section, const char* key, const char* unit, const char* description, Field field) {
@@ -109,22 +95,6 @@ Binding choice(const char* section, const char* key, const char* description, Fi
           [=](const Scenario& s) { return json(print(field(const_cast<Scenario&>(s)))); }};
 }
 
-const char* placement_name(InitialPlacement::Kind kind) {
-  switch (kind) {
-    case InitialPlacement::Kind::random: return "random";
-    case InitialPlacement::Kind::grid: return "grid";
-    case InitialPlacement::Kind::explicit_positions: return "explicit";
-  }
-  return "?";
-}
-
-InitialPlacement::Kind parse_placement(const std::string& text) {
-  if (text == "random") return InitialPlacement::Kind::random;
-  if (text == "grid") return InitialPlacement::Kind::grid;
-  if (text == "explicit") return InitialPlacement::Kind::explicit_positions;
-  throw std::invalid_argument("[uav] initial = \"" + text + "\": must be \"random\", \"grid\" or \"explicit\"");
-}
-
 const char* user_source_name(UserSource::Kind kind) {
   switch (kind) {
     case UserSource::Kind::sumo: return "sumo";
@@ -139,6 +109,8 @@ UserSource::Kind parse_user_source(const std::string& text) {
   throw std::invalid_argument("[users] source = \"" + text +
                               "\": must be \"sumo\" (the persons of [sumo] config) or \"static\" (the fixed users of [users] file)");
 }
+
+}  // namespace
 
 const std::vector<Binding>& bindings() {
   static const std::vector<Binding> all = [] {
@@ -348,109 +320,6 @@ const Binding* find_binding(const std::string& section, const std::string& key) 
   return nullptr;
 }
 
-std::vector<uav::FailureEvent> read_failures(const toml::node& node, const std::filesystem::path& file) {
-  const toml::array* array = node.as_array();
-  if (!array) fail_at(where_of(file, node), "failures", "", "must be an array of tables: write [[failures]] entries");
-  std::vector<uav::FailureEvent> events;
-  for (const toml::node& entry : *array) {
-    const toml::table* table = entry.as_table();
-    const std::string w = where_of(file, entry);
-    if (!table) fail_at(w, "failures", "", "entries must be tables with time_s and fraction or uav_ids");
-    uav::FailureEvent event;
-    bool has_time = false, has_fraction = false, has_ids = false;
-    for (const auto& [key, value] : *table) {
-      const std::string k(key.str());
-      const std::string vw = where_of(file, value);
-      if (k == "time_s") {
-        event.time_s = read_real(value, vw, "failures", k);
-        has_time = true;
-      } else if (k == "fraction") {
-        event.fraction = read_real(value, vw, "failures", k);
-        has_fraction = true;
-      } else if (k == "uav_ids") {
-        const toml::array* ids = value.as_array();
-        if (!ids) fail_at(vw, "failures", k, "must be an array of UAV indices");
-        for (const toml::node& id : *ids) event.uav_ids.push_back(static_cast<int>(read_integer(id, vw, "failures", k)));
-        has_ids = true;
-        if (event.uav_ids.empty()) fail_at(vw, "failures", k, "must name at least one UAV");
-      } else {
-        fail_at(vw, "failures", k, "is not a known key (known: time_s, fraction, uav_ids)");
-      }
-    }
-    if (!has_time) fail_at(w, "failures", "time_s", "is missing");
-    if (has_fraction == has_ids) fail_at(w, "failures", "", "needs exactly one of fraction and uav_ids");
-    events.push_back(std::move(event));
-  }
-  return events;
-}
-
-// `--set failures.<N>.<field>=value`: a field of the N-th [[failures]] event of the file (from 0), or of
-// a new event when N is the number of events before it.
-struct FailureOverride {
-  std::size_t index = 0;
-  std::string field, where;
-  toml::table parsed;  // { v = value }
-};
-
-FailureOverride parse_failure_override(const std::string& key, const std::string& value, const std::string& where) {
-  if (!is_failures_key("failures." + key))
-    throw ScenarioError(where + ": expected failures.<N>.<field>=value, N the event's index in the file (from 0), field " +
-                        "time_s, fraction or uav_ids (e.g. failures.0.time_s=150)");
-  const auto dot = key.find('.');
-  FailureOverride o{static_cast<std::size_t>(std::stoul(key.substr(0, dot))), key.substr(dot + 1), where, {}};
-  try {
-    o.parsed = toml::parse("v = " + value);
-  } catch (const toml::parse_error&) {
-    throw ScenarioError(where + ": [failures] " + o.field + " must be a number" +
-                        (o.field == "uav_ids" ? std::string(" array, e.g. [0, 3]") : std::string()));
-  }
-  return o;
-}
-
-// Applies the overrides in index order: a field of an existing event replaces it (fraction and uav_ids
-// replace each other); the next index after the last event starts a new one, which must get time_s and
-// exactly one of fraction and uav_ids.
-void apply_failure_overrides(std::vector<uav::FailureEvent>& events, std::vector<FailureOverride> overrides) {
-  std::stable_sort(overrides.begin(), overrides.end(),
-                   [](const FailureOverride& a, const FailureOverride& b) { return a.index < b.index; });
-  for (std::size_t i = 0; i < overrides.size();) {
-    const std::size_t index = overrides[i].index;
-    if (index > events.size())
-      throw ScenarioError(overrides[i].where + ": the scenario has " + std::to_string(events.size()) +
-                          " [[failures]] event(s) here; a new one is failures." + std::to_string(events.size()));
-    const bool added = index == events.size();
-    if (added) events.emplace_back();
-    uav::FailureEvent& event = events[index];
-    bool has_time = !added, has_fraction = !added && event.uav_ids.empty(), has_ids = !added && !event.uav_ids.empty();
-    const std::string first_where = overrides[i].where;
-    for (; i < overrides.size() && overrides[i].index == index; ++i) {
-      const FailureOverride& o = overrides[i];
-      const toml::node& v = *o.parsed.get("v");
-      if (o.field == "time_s") {
-        event.time_s = read_real(v, o.where, "failures", o.field);
-        has_time = true;
-      } else if (o.field == "fraction") {
-        event.fraction = read_real(v, o.where, "failures", o.field);
-        event.uav_ids.clear();
-        has_fraction = true;
-        has_ids = false;
-      } else {
-        const toml::array* ids = v.as_array();
-        if (!ids || ids->empty()) fail_at(o.where, "failures", o.field, "must be a non-empty array of UAV indices");
-        event.uav_ids.clear();
-        for (const toml::node& id : *ids)
-          event.uav_ids.push_back(static_cast<int>(read_integer(id, o.where, "failures", o.field)));
-        event.fraction = 0.0;
-        has_ids = true;
-        has_fraction = false;
-      }
-    }
-    if (!has_time) fail_at(first_where, "failures", "time_s", "is missing for the new event failures." + std::to_string(index));
-    if (has_fraction == has_ids)
-      fail_at(first_where, "failures", "", "failures." + std::to_string(index) + " needs exactly one of fraction and uav_ids");
-  }
-}
-
 std::string known_keys_of(const std::string& section) {
   std::string keys;
   for (const Binding& b : bindings())
@@ -458,76 +327,12 @@ std::string known_keys_of(const std::string& section) {
   return keys;
 }
 
-// A crowd key's value as the XML attribute text: integers in decimal, floats in their shortest
-// round-trip form (0.8 -> "0.8", 300.0 -> "300"), booleans as true/false, strings as they are.
-std::string crowd_value_text(const toml::node& node, const std::string& where, const std::string& key) {
-  if (auto v = node.as_integer()) return std::to_string(v->get());
-  if (auto v = node.as_floating_point()) {
-    if (std::isnan(v->get())) throw ScenarioError(where + ": " + key + " must be a number, not nan");
-    return fmt::format("{}", v->get());
-  }
-  if (auto v = node.as_boolean()) return v->get() ? "true" : "false";
-  if (auto v = node.as_string()) return v->get();
-  throw ScenarioError(where + ": " + key + " must be an integer, a float, a boolean or a string (the attribute's text)");
-}
+}  // namespace cosim::detail
 
-// "crowd.<element>.<id>.<attribute>" from its dot-separated parts after "crowd": the element is the
-// first, the attribute the last, the id what lies between (SUMO tags and attribute names have no dots,
-// ids may).
-CrowdOverride crowd_key(const std::vector<std::string>& parts, const std::string& where) {
-  std::string dotted;
-  for (const std::string& p : parts) dotted += (dotted.empty() ? "" : ".") + p;
-  CrowdOverride o;
-  o.where = where;
-  if (parts.size() >= 3) {
-    o.element = parts.front();
-    o.attribute = parts.back();
-    for (std::size_t i = 1; i + 1 < parts.size(); ++i) o.id += (i > 1 ? "." : "") + parts[i];
-  }
-  if (o.element.empty() || o.id.empty() || o.attribute.empty())
-    throw ScenarioError(where + ": crowd." + dotted +
-                        " is not a crowd key: write crowd.<element>.<id>.<attribute> (e.g. crowd.personFlow.premium.number), "
-                        "all three parts non-empty");
-  return o;
-}
+namespace cosim {
 
-// The leaves of a [crowd] table as (dotted parts, value), e.g. personFlow.premium.number = 300.
-void crowd_leaves(const toml::table& table, std::vector<std::string>& path, const std::filesystem::path& file,
-                  std::vector<CrowdOverride>& out) {
-  for (const auto& [name, node] : table) {
-    path.emplace_back(name.str());
-    if (const toml::table* inner = node.as_table()) {
-      crowd_leaves(*inner, path, file, out);
-    } else {
-      const std::string w = where_of(file, node);
-      CrowdOverride o = crowd_key(path, w);
-      o.value = crowd_value_text(node, w, o.key());
-      out.push_back(std::move(o));
-    }
-    path.pop_back();
-  }
-}
-
-// lo < v <= hi checks on the cosim-level keys (the model's own keys are checked by uav::*::validate).
-void check(bool ok, const std::string& file, const std::string& section, const std::string& key,
-           const std::string& rule, const std::map<std::string, std::string>& where) {
-  if (ok) return;
-  const auto it = where.find(section + "." + key);
-  throw ScenarioError((it != where.end() ? it->second : file) + ": [" + section + "] " + key + " " + rule);
-}
-
-}  // namespace
-
-bool is_failures_key(const std::string& key) {
-  if (key.rfind("failures.", 0) != 0) return false;
-  const std::string rest = key.substr(9);
-  const auto dot = rest.find('.');
-  if (dot == std::string::npos) return false;
-  const std::string index = rest.substr(0, dot), field = rest.substr(dot + 1);
-  return !index.empty() && index.size() <= 6 &&
-         std::all_of(index.begin(), index.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-         (field == "time_s" || field == "fraction" || field == "uav_ids");
-}
+using detail::Binding;
+using detail::bindings;
 
 const std::vector<ScenarioKey>& scenario_keys() {
   static const std::vector<ScenarioKey> keys = [] {
@@ -555,271 +360,6 @@ const std::vector<ScenarioKey>& scenario_keys() {
     return out;
   }();
   return keys;
-}
-
-uav::SwarmState Scenario::initial_state() const {
-  Eigen::Matrix2Xd p(2, uav_count);
-  const auto& [xmin, ymin, xmax, ymax] = initial.box_m;
-  switch (initial.kind) {
-    case InitialPlacement::Kind::random: {
-      std::mt19937_64 rng(initial.seed);
-      // Own uniform draw: std::uniform_real_distribution differs between standard libraries.
-      auto unit = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
-      for (int i = 0; i < uav_count; ++i) {
-        const double x = xmin + (xmax - xmin) * unit();
-        const double y = ymin + (ymax - ymin) * unit();
-        p.col(i) = Eigen::Vector2d(x, y);
-      }
-      break;
-    }
-    case InitialPlacement::Kind::grid: {
-      const double width = xmax - xmin, height = ymax - ymin;
-      int columns = static_cast<int>(std::ceil(std::sqrt(uav_count * width / std::max(height, 1e-9))));
-      columns = std::clamp(columns, 1, uav_count);
-      const int rows = (uav_count + columns - 1) / columns;
-      for (int i = 0; i < uav_count; ++i)
-        p.col(i) = Eigen::Vector2d(xmin + width * ((i % columns) + 0.5) / columns, ymin + height * ((i / columns) + 0.5) / rows);
-      break;
-    }
-    case InitialPlacement::Kind::explicit_positions:
-      for (int i = 0; i < uav_count; ++i)
-        p.col(i) = Eigen::Vector2d(initial.positions_m[static_cast<std::size_t>(i)][0],
-                                   initial.positions_m[static_cast<std::size_t>(i)][1]);
-      break;
-  }
-  return uav::SwarmState::at_rest(p);
-}
-
-json Scenario::resolved() const {
-  json out = json::object();
-  for (const Binding& b : bindings()) out[b.doc.section][b.doc.key] = b.write(*this);
-  json events = json::array();
-  for (const uav::FailureEvent& e : failures) {
-    json event = {{"time_s", e.time_s}};
-    if (e.uav_ids.empty()) {
-      event["fraction"] = e.fraction;
-    } else {
-      event["uav_ids"] = e.uav_ids;
-    }
-    events.push_back(event);
-  }
-  out["failures"] = events;
-  json crowd_section = json::object();
-  for (const CrowdOverride& o : crowd) crowd_section[o.element][o.id][o.attribute] = o.value;
-  out["crowd"] = crowd_section;
-  return out;
-}
-
-Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  const std::string name = file.string();
-  const toml::table root = detail::parse_toml_file<ScenarioError>(file, "scenario file");
-
-  // The --set overrides, parsed up front: a `control.reading` among them must be known before any key.
-  struct Override {
-    std::string section, key, where;
-    toml::table parsed;  // { v = value }
-  };
-  std::vector<Override> parsed_overrides;
-  std::vector<CrowdOverride> crowd_overrides;  // from --set, in their order
-  std::vector<FailureOverride> failure_overrides;
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    const auto dot = o.find('.');
-    Override parsed{"", "", "--set " + o, {}};
-    if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-      throw ScenarioError(parsed.where + (o.starts_with("crowd.") ? ": expected crowd.<element>.<id>.<attribute>=value"
-                                                                  : ": expected section.key=value"));
-    parsed.section = o.substr(0, dot);
-    parsed.key = o.substr(dot + 1, eq - dot - 1);
-    const std::string value = o.substr(eq + 1);
-    if (parsed.section == "crowd") {
-      try {
-        parsed.parsed = toml::parse("v = " + value);
-      } catch (const toml::parse_error&) {
-        parsed.parsed = toml::table{{"v", value}};
-      }
-      std::vector<std::string> parts;
-      const std::size_t first = parsed.key.find('.'), last = parsed.key.rfind('.');
-      if (first != std::string::npos && last != first)
-        parts = {parsed.key.substr(0, first), parsed.key.substr(first + 1, last - first - 1), parsed.key.substr(last + 1)};
-      else
-        parts = {parsed.key};
-      CrowdOverride c = crowd_key(parts, parsed.where);
-      c.value = crowd_value_text(*parsed.parsed.get("v"), parsed.where, c.key());
-      crowd_overrides.push_back(std::move(c));
-      continue;
-    }
-    if (parsed.section == "failures") {
-      failure_overrides.push_back(parse_failure_override(parsed.key, value, parsed.where));
-      continue;
-    }
-    if (!find_binding(parsed.section, parsed.key))
-      throw ScenarioError(parsed.where + ": [" + parsed.section + "] " + parsed.key + " is not a known key" +
-                          (known_keys_of(parsed.section).empty() ? std::string(" (no such section)")
-                                                                 : " (known: " + known_keys_of(parsed.section) + ")"));
-    try {
-      parsed.parsed = toml::parse("v = " + value);
-    } catch (const toml::parse_error&) {
-      parsed.parsed = toml::table{{"v", value}};  // a bare word: the string itself
-    }
-    parsed_overrides.push_back(std::move(parsed));
-  }
-
-  Scenario s;
-  s.file = file;
-  // [control] reading first (the last --set of it wins over the file): it sets every model choice, which
-  // the individual keys of the file and of --set then override, whatever their order.
-  {
-    const Binding* reading = find_binding("control", "reading");
-    if (const toml::node* node = root["control"]["reading"].node()) reading->read(s, *node, where_of(file, *node));
-    for (const Override& o : parsed_overrides)
-      if (o.section == "control" && o.key == "reading") reading->read(s, *o.parsed.get("v"), o.where);
-    uav::apply_reading(s.swarm.control.reading, s.swarm);
-  }
-  std::map<std::string, std::string> where;  // "section.key" -> "file:line:col"
-  bool has_config = false;
-  std::vector<CrowdOverride> file_crowd;
-  for (const auto& [section_key, section_node] : root) {
-    const std::string section(section_key.str());
-    if (section == "failures") {
-      s.failures = read_failures(section_node, file);
-      continue;
-    }
-    const toml::table* table = section_node.as_table();
-    if (section == "crowd") {
-      if (!table) throw ScenarioError(where_of(file, section_node) + ": [crowd] must be a table of <element>.<id>.<attribute> = value");
-      std::vector<std::string> path;
-      crowd_leaves(*table, path, file, file_crowd);
-      continue;
-    }
-    if (!table || known_keys_of(section).empty())
-      throw ScenarioError(where_of(file, section_node) + ": [" + section +
-                          "] is not a known section (known: users, sumo, run, uav, radio, qos, control, failures, crowd)");
-    for (const auto& [key_name, value] : *table) {
-      const std::string key(key_name.str());
-      const Binding* binding = find_binding(section, key);
-      const std::string w = where_of(file, value);
-      if (!binding) fail_at(w, section, key, "is not a known key (known: " + known_keys_of(section) + ")");
-      binding->read(s, value, w);
-      where[section + "." + key] = w;
-      if (section == "sumo" && key == "config") has_config = true;
-    }
-  }
-  for (const Override& o : parsed_overrides) {
-    find_binding(o.section, o.key)->read(s, *o.parsed.get("v"), o.where);
-    where[o.section + "." + o.key] = o.where;
-    if (o.section == "sumo" && o.key == "config") has_config = true;
-  }
-  apply_failure_overrides(s.failures, std::move(failure_overrides));
-  // One per key, the file's first and then every --set in order, so the last --set wins.
-  {
-    std::map<std::tuple<std::string, std::string, std::string>, CrowdOverride> by_key;
-    for (std::vector<CrowdOverride>* list : {&file_crowd, &crowd_overrides})
-      for (CrowdOverride& o : *list) by_key[{o.element, o.id, o.attribute}] = std::move(o);
-    for (auto& [k, o] : by_key) s.crowd.push_back(std::move(o));
-  }
-
-  // Cross-key checks, then the model's own validation with the file's names.
-  // Absolute, so that the resolved configuration names the same file from any working directory.
-  auto resolve_path = [&file](const std::filesystem::path& path) {
-    return std::filesystem::absolute(path.is_relative() ? file.parent_path() / path : path).lexically_normal();
-  };
-  const bool static_users = s.users.kind == UserSource::Kind::static_file;
-  const auto where_users_source = where.find("users.source");
-  const std::string users_source_at = where_users_source != where.end() ? " (" + where_users_source->second + ")" : "";
-  if (static_users) {
-    if (has_config)
-      throw ScenarioError(where.at("sumo.config") + ": [sumo] config names a SUMO configuration, but [users] source = \"static\"" +
-                          users_source_at + " takes fixed users from [users] file and runs no SUMO: drop one of the two");
-    if (!s.sumo.extra_args.empty())
-      throw ScenarioError(where.at("sumo.extra_args") + ": [sumo] extra_args are SUMO options, but [users] source = \"static\"" +
-                          users_source_at + " runs no SUMO: drop them");
-    if (!s.crowd.empty())
-      throw ScenarioError(s.crowd.front().where + ": " + s.crowd.front().key() +
-                          " changes SUMO's route files, but [users] source = \"static\"" + users_source_at +
-                          " takes fixed users from [users] file and runs no SUMO: drop the crowd keys or use source = \"sumo\"");
-    if (where.count("users.file") == 0)
-      throw ScenarioError(name + ": [users] file is missing (the CSV of fixed users that [users] source = \"static\" reads)");
-    s.users.file = resolve_path(s.users.file);
-  } else {
-    if (const auto it = where.find("users.file"); it != where.end())
-      throw ScenarioError(it->second + ": [users] file is read only with [users] source = \"static\" (here \"sumo\"" +
-                          users_source_at + "): set source = \"static\" or drop the file");
-    if (!has_config) throw ScenarioError(name + ": [sumo] config is missing (the .sumocfg to run)");
-    s.sumo.config = resolve_path(s.sumo.config);
-    if (const auto arg = sets_input_files(s.sumo.extra_args); arg && !s.crowd.empty())
-      throw ScenarioError(where.at("sumo.extra_args") + ": [sumo] extra_args sets SUMO's input files (" + *arg + "), but " +
-                          s.crowd.front().key() + " (" + s.crowd.front().where +
-                          ") edits the files of [sumo] config: list the files in the .sumocfg instead");
-  }
-  check(s.sumo.step_length_s > 0.0 && s.sumo.step_length_s <= 10.0, name, "sumo", "step_length_s", "must be in (0, 10]", where);
-  // SUMO keeps time in whole milliseconds, and so do static users (they share SUMO's clock).
-  check(std::abs(s.sumo.step_length_s * 1000.0 - std::round(s.sumo.step_length_s * 1000.0)) < 1e-6, name, "sumo",
-        "step_length_s", "must be a whole number of milliseconds (SUMO's time resolution)", where);
-  check(s.sumo.seed < (1ULL << 31), name, "sumo", "seed", "must be in [0, 2^31)", where);
-  check(std::isfinite(s.run.duration_s) && s.run.duration_s > 0.0 && s.run.duration_s <= 1e7, name, "run", "duration_s",
-        "must be in (0, 1e7]", where);
-  const double warmup_steps = s.run.warmup_s / s.sumo.step_length_s;
-  check(std::isfinite(warmup_steps) && warmup_steps >= 0.0 && s.run.warmup_s <= 1e7 &&
-            std::abs(warmup_steps - std::round(warmup_steps)) < 1e-6,
-        name, "run", "warmup_s", "must be in [0, 1e7] and a whole number of SUMO steps", where);
-  check(s.run.swarm_substeps >= 1 && s.run.swarm_substeps <= 1000, name, "run", "swarm_substeps", "must be in [1, 1000]", where);
-  check(std::isfinite(s.run.converged_window_frac) && s.run.converged_window_frac > 0.0 && s.run.converged_window_frac <= 1.0,
-        name, "run", "converged_window_frac", "must be in (0, 1]", where);
-  const double every_steps = s.run.record_users_every_s / s.sumo.step_length_s;
-  check(std::isfinite(every_steps) && every_steps >= 0.0 && std::abs(every_steps - std::round(every_steps)) < 1e-6, name,
-        "run", "record_users_every_s", "must be 0 or a whole number of SUMO steps (sumo.step_length_s)", where);
-  check(s.uav_count >= 1 && s.uav_count <= 100000, name, "uav", "count", "must be in [1, 100000]", where);
-  check(s.qos.premium_target_mbps > 0.0 && std::isfinite(s.qos.premium_target_mbps), name, "qos", "premium_target_mbps",
-        "must be > 0", where);
-  check(s.qos.regular_target_mbps > 0.0 && std::isfinite(s.qos.regular_target_mbps), name, "qos", "regular_target_mbps",
-        "must be > 0", where);
-  const auto& box = s.initial.box_m;
-  if (s.initial.kind != InitialPlacement::Kind::explicit_positions)
-    check(std::all_of(box.begin(), box.end(), [](double v) { return std::isfinite(v); }) && box[0] <= box[2] && box[1] <= box[3],
-          name, "uav", "initial_box_m", "must be finite with xmin <= xmax and ymin <= ymax", where);
-  else
-    check(static_cast<int>(s.initial.positions_m.size()) == s.uav_count, name, "uav", "initial_positions_m",
-          "must have one [x, y] per UAV (uav.count = " + std::to_string(s.uav_count) + ")", where);
-  try {
-    s.swarm.validate();
-  } catch (const std::invalid_argument& e) {
-    const std::string message = e.what();
-    const std::string key = message.substr(0, message.find(' '));
-    const auto it = where.find(key);
-    throw ScenarioError((it != where.end() ? it->second : name + " (default value)") + ": " + message);
-  }
-  if (!s.run.failures_enabled) s.failures.clear();
-  uav::SwarmState probe = s.initial_state();
-  try {
-    probe.validate(s.swarm.radio.channels);
-    uav::FailureSchedule schedule(s.failures, s.uav_count, s.sumo.seed);
-    // Fire the whole schedule on a copy: a run whose failures leave no UAV has nothing to study.
-    uav::mark_failed(schedule.fire_due(std::numeric_limits<double>::infinity(), probe), probe);
-  } catch (const std::invalid_argument& e) {
-    throw ScenarioError(name + ": " + e.what());
-  }
-  if (probe.alive_count() == 0)
-    throw ScenarioError(name + ": [[failures]] fail all " + std::to_string(s.uav_count) +
-                        " UAVs: nothing would be left to serve the crowd");
-  if (static_users) {
-    // Read and checked now, before a run writes anything; the source reads it again when it opens.
-    try {
-      (void)read_static_users(s.users.file);
-    } catch (const StaticUsersError& e) {
-      throw ScenarioError(std::string(e.what()) + " ([users] file at " + where.at("users.file") + ")");
-    }
-  }
-  if (!s.crowd.empty()) {
-    // Read and applied now, in memory, so that a key that does not apply stops a run before it writes
-    // anything; the run applies them again when it writes the files (prepare_crowd_files).
-    try {
-      s.crowd_changes = plan_crowd_overrides(s.sumo.config, s.crowd);
-    } catch (const CrowdOverrideError& e) {
-      throw ScenarioError(e.what());
-    }
-  }
-  return s;
 }
 
 }  // namespace cosim

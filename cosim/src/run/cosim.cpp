@@ -1,6 +1,7 @@
 #include "cosim/cosim.h"
 
 #include "cosim/static_source.h"
+#include "run/run_statistics.h"
 
 #include <fmt/format.h>
 
@@ -22,110 +23,12 @@ namespace {
 
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
+using detail::class_json;
+using detail::finite_or_null;
+using detail::RecoveryTracker;
+using detail::WindowStats;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-json class_json(const uav::ClassMetrics& m) {
-  return {{"users", m.users},
-          {"served_frac", m.served_frac},
-          {"mean_rate_mbps", m.mean_rate_mbps},
-          {"satisfied_frac", m.satisfied_frac},
-          {"fulfilment", m.fulfilment}};
-}
-
-// Time averages over the steps in which a class had users (a class absent from a step says nothing).
-struct ClassAverage {
-  long steps = 0;
-  double served = 0, rate = 0, satisfied = 0, fulfilment = 0;
-  void add(const uav::ClassMetrics& m) {
-    if (m.users == 0) return;
-    ++steps;
-    served += m.served_frac;
-    rate += m.mean_rate_mbps;
-    satisfied += m.satisfied_frac;
-    fulfilment += m.fulfilment;
-  }
-  [[nodiscard]] json to_json() const {
-    const double n = steps > 0 ? static_cast<double>(steps) : 1.0;
-    return {{"steps_with_users", steps},
-            {"served_frac", served / n},
-            {"mean_rate_mbps", rate / n},
-            {"satisfied_frac", satisfied / n},
-            {"fulfilment", fulfilment / n}};
-  }
-};
-
-// JSON has no infinity: a figure that never got a value (fewer than two UAVs alive) is null.
-json finite_or_null(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
-
-// What summary.json reports of a window of recorded steps (the whole run, or the converged window): the
-// per-class averages, the smallest UAV-UAV distance and the fraction of steps with a connected backhaul.
-struct WindowStats {
-  ClassAverage premium, regular;
-  long steps = 0, connected_steps = 0;
-  double min_separation_m = std::numeric_limits<double>::infinity();  // +inf: never two UAVs alive
-  void add(const uav::QosMetrics& qos, const SwarmFigures& figures) {
-    premium.add(qos.premium);
-    regular.add(qos.regular);
-    ++steps;
-    connected_steps += figures.backhaul_connected;
-    min_separation_m = std::min(min_separation_m, figures.min_uav_separation_m);
-  }
-  [[nodiscard]] double backhaul_connected_frac() const {
-    return steps > 0 ? static_cast<double>(connected_steps) / static_cast<double>(steps) : 0.0;
-  }
-};
-
-// Time to recover after a failure event, per class: the satisfied fraction at the last recorded step
-// before the event is the level to get back to; once it has dropped below that level, the first step at
-// or above it again ends the recovery. No drop: 0 s. Never back: null. No users before, or none of them
-// satisfied (nothing to recover: a level of 0 cannot drop): null.
-struct RecoveryTracker {
-  struct ClassState {
-    std::optional<double> before;
-    bool dropped = false;
-    std::optional<double> recovery_s;
-    bool done = false;
-  };
-  double event_time_s = 0.0;
-  std::array<ClassState, 2> classes;  // premium, regular
-
-  RecoveryTracker(double time_s, const uav::QosMetrics& last_qos, bool recorded_before) : event_time_s(time_s) {
-    const std::array<const uav::ClassMetrics*, 2> metrics{&last_qos.premium, &last_qos.regular};
-    for (std::size_t c = 0; c < 2; ++c)
-      if (recorded_before && metrics[c]->users > 0 && metrics[c]->satisfied_frac > 0.0)
-        classes[c].before = metrics[c]->satisfied_frac;
-  }
-  // 1e-9: satisfied fractions are ratios of counts, equal levels compare equal.
-  void add(double time_s, const uav::QosMetrics& qos) {
-    const std::array<double, 2> now{qos.premium.satisfied_frac, qos.regular.satisfied_frac};
-    for (std::size_t c = 0; c < 2; ++c) {
-      ClassState& k = classes[c];
-      if (k.done || !k.before) continue;
-      if (!k.dropped && now[c] < *k.before - 1e-9) k.dropped = true;
-      if (k.dropped && now[c] >= *k.before - 1e-9) {
-        k.recovery_s = time_s - event_time_s;
-        k.done = true;
-      }
-    }
-  }
-  [[nodiscard]] std::optional<double> result(std::size_t c) const {
-    const ClassState& k = classes[c];
-    if (!k.before) return std::nullopt;
-    if (!k.dropped) return 0.0;
-    return k.recovery_s;
-  }
-  [[nodiscard]] json to_json() const {
-    json out = {{"time_s", event_time_s}};
-    const std::array<const char*, 2> names{"premium", "regular"};
-    for (std::size_t c = 0; c < 2; ++c) {
-      const std::optional<double> r = result(c);
-      out[names[c]] = {{"before_satisfied_frac", classes[c].before ? json(*classes[c].before) : json(nullptr)},
-                       {"recovery_s", r ? json(*r) : json(nullptr)}};
-    }
-    return out;
-  }
-};
 
 json target_json(const uav::TargetReach& t) {
   return {{"target_mbps", t.target_mbps},
@@ -313,7 +216,8 @@ class SwarmSide {
     json recovery = json::array();
     for (const RecoveryTracker& r : recoveries_) recovery.push_back(r.to_json());
     summary["recovery"] = recovery;
-    summary["recovery_s"] = {{"premium", worst_recovery_s(0)}, {"regular", worst_recovery_s(1)}};
+    summary["recovery_s"] = {{"premium", detail::worst_recovery_s(recoveries_, 0)},
+                            {"regular", detail::worst_recovery_s(recoveries_, 1)}};
     summary["channel_switches"] = switches_;
     summary["blocked_channel_switches"] = swarm_.blocked_switches();
     summary["infeasible_targets_mbps"] = infeasible;
@@ -368,19 +272,6 @@ class SwarmSide {
     for (std::size_t k = 0; k < link_users_.size(); ++k)
       view_.link_users_m.col(static_cast<Eigen::Index>(k)) = frame.users.positions_m.col(link_users_[k]);
     views_->publish(view_);
-  }
-
-  // The longest recovery over the run's failure events; null when none fired, or when one never recovered
-  // (or had no users of the class before it).
-  [[nodiscard]] json worst_recovery_s(std::size_t c) const {
-    if (recoveries_.empty()) return nullptr;
-    double worst = 0.0;
-    for (const RecoveryTracker& r : recoveries_) {
-      const std::optional<double> v = r.result(c);
-      if (!v) return nullptr;
-      worst = std::max(worst, *v);
-    }
-    return worst;
   }
 
   // The converged window: the last run.converged_window_frac of the run.
@@ -467,9 +358,12 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     summary["swarm_start_time_s"] = begin_s;
     const long total_steps = std::lround(scenario.run.duration_s / step_s);
     const long users_every = std::lround(scenario.run.record_users_every_s / step_s);
-    const ViewRequest view_request = source.view_request();
+    // The live view, if the source has one (--gui): it draws, the source only yields persons.
+    LiveView* const live_view = source.live_view();
+    // Without one, ViewRequest{} asks for nothing: no views are published, shown or finished.
+    const ViewRequest view_request = live_view != nullptr ? live_view->view_request() : ViewRequest{};
     ViewMailbox views;
-    SwarmView shown;  // the view last handed to the source
+    SwarmView shown;  // the view last handed to the live view
     double gui_s = 0.0;
     SwarmSide swarm_side(scenario, begin_s, users_every, recorder, progress, view_request.swarm ? &views : nullptr,
                          view_request.premium_links);
@@ -497,7 +391,7 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
       for (long step = 1; step <= total_steps; ++step) {
         if (view_request.swarm && views.take(shown)) {
           const auto drawing = Clock::now();
-          source.show(shown);
+          live_view->show(shown);
           gui_s += seconds_since(drawing);
         }
         const auto start = Clock::now();
@@ -542,18 +436,19 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     if (view_request.swarm) {
       const auto drawing = Clock::now();
       (void)views.take(shown);  // else `shown` already is the last view published
-      source.finish_view(shown);
+      live_view->finish_view(shown);
       gui_s += seconds_since(drawing);
     }
-    if (const std::optional<ViewRecord> view = source.view_record()) {
-      summary["gui"] = {{"program", view->program},
-                        {"delay_ms", view->delay_ms},
-                        {"links", view->links},
-                        {"screenshot", view->screenshot.empty() ? json(nullptr) : json(view->screenshot)},
-                        {"screenshot_written", view->screenshot_written},
-                        {"screenshot_error", view->screenshot_error.empty() ? json(nullptr) : json(view->screenshot_error)}};
-      if (!view->screenshot_error.empty())
-        fmt::print(stderr, "uavcosim: warning: no screenshot written to {}: {}\n", view->screenshot, view->screenshot_error);
+    if (live_view != nullptr) {
+      const ViewRecord view = live_view->view_record();
+      summary["gui"] = {{"program", view.program},
+                        {"delay_ms", view.delay_ms},
+                        {"links", view.links},
+                        {"screenshot", view.screenshot.empty() ? json(nullptr) : json(view.screenshot)},
+                        {"screenshot_written", view.screenshot_written},
+                        {"screenshot_error", view.screenshot_error.empty() ? json(nullptr) : json(view.screenshot_error)}};
+      if (!view.screenshot_error.empty())
+        fmt::print(stderr, "uavcosim: warning: no screenshot written to {}: {}\n", view.screenshot, view.screenshot_error);
     }
     summary["wall_time_s"] = {{"total", seconds_since(wall_start)},
                               {"sumo", sumo_s},

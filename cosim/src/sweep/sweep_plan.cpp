@@ -4,7 +4,7 @@
 #include "cosim/sweep.h"
 
 #include "cosim/scenario.h"
-#include "sweep_files.h"
+#include "sweep/sweep_files.h"
 #include "toml_where.h"
 
 #include <fmt/format.h>

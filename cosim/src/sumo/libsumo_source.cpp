@@ -15,7 +15,7 @@
 /// - libsumo holds one simulation per process: a process-wide flag refuses a second open.
 
 #include "cosim/person_source.h"
-#include "sumo_common.h"
+#include "sumo/sumo_common.h"
 
 #include <libsumo/libsumo.h>
 
@@ -24,7 +24,7 @@ namespace {
 namespace sumo_api = ::libsumo;
 }  // namespace
 }  // namespace cosim
-#include "sumo_coupling.inc"
+#include "sumo/sumo_coupling.inc"
 
 #include <fmt/format.h>
 #include <unistd.h>

@@ -4,7 +4,7 @@
 
 #include "cosim/sweep.h"
 #include "cosim/sweep_runner.h"
-#include "sweep_files.h"
+#include "sweep/sweep_files.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
