@@ -28,6 +28,15 @@ if(UAVCOSIM_BUILD_COSIM)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/slurm_sweep_test.sh $<TARGET_FILE:uavcosim> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Sweep.SlurmJobArrayGivesTheSameSweepCsv PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  # The controller regression: every shipped scenario under every built-in controller writes the CSV bytes
+  # recorded from main before the controllers moved behind one interface (tests/regression/). Release
+  # build only: the sanitizer build is compiled at another optimisation level, whose bytes need not match.
+  if(NOT UAVCOSIM_SANITIZE)
+    add_test(NAME Regression.EveryShippedScenarioUnderEveryBuiltInControllerWritesTheRecordedCsvBytes
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/controller_hashes.sh $<TARGET_FILE:uavcosim> ${PROJECT_SOURCE_DIR} check)
+    set_tests_properties(Regression.EveryShippedScenarioUnderEveryBuiltInControllerWritesTheRecordedCsvBytes PROPERTIES
+      TIMEOUT 900 LABELS "regression;sumo")
+  endif()
 endif()
 
 # The study page's scripts (Python, standard library only; no runs): their regions, and that every table

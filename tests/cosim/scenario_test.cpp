@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 namespace cosim {
 namespace {
 
@@ -79,6 +81,52 @@ TEST(Scenario, OutOfRangeAndMistypedValuesNameTheKey) {
   EXPECT_NE(with("[control]\nmode = \"swarm\"\n").find("control.mode"), std::string::npos);
   EXPECT_NE(with("[uav]\ninitial = \"explicit\"\ncount = 2\ninitial_positions_m = [[0, 0]]\n").find("initial_positions_m"),
             std::string::npos);
+}
+
+TEST(ScenarioControllerKeys, BuiltInKeysStayFlatInControlAndAreValidWithEveryMode) {
+  const auto dir = fresh_dir("scenario-controller-keys");
+  // Keys of kmeans and qos beside mode = "static": accepted and recorded (a sweep mixes modes).
+  const auto file = write_file(dir, "s.toml", std::string(minimal) + "[control]\nmode = \"static\"\nreplan_interval_s = 5\n");
+  const Scenario s = load_scenario(file, {"control.attraction=constant", "control.gamma_velocity_gain_per_s=2.5"});
+  EXPECT_EQ(s.swarm.control.mode, "static");
+  EXPECT_EQ(s.swarm.kmeans.replan_interval_s, 5.0);
+  EXPECT_EQ(s.swarm.qos.attraction, uav::AttractionWeight::constant);
+  EXPECT_EQ(s.swarm.flocking.gamma_velocity_gain_per_s, 2.5);
+  const nlohmann::json resolved = s.resolved();
+  EXPECT_EQ(resolved["control"]["replan_interval_s"], 5.0);
+  EXPECT_EQ(resolved["control"]["attraction"], "constant");
+  EXPECT_EQ(resolved["control"]["gamma_velocity_gain_per_s"], 2.5);
+  // The reading sets the qos controller's choices; its own keys override it in any order.
+  const Scenario robust = load_scenario(file, {"control.user_terms=sum", "control.reading=robust"});
+  EXPECT_EQ(robust.swarm.qos.user_terms, uav::UserTermWeighting::sum);
+  EXPECT_EQ(robust.swarm.qos.attraction, uav::AttractionWeight::constant);
+  EXPECT_EQ(robust.resolved()["control"]["seek_speed_mps"], 12.0);
+}
+
+TEST(ScenarioControllerKeys, AKeyNoControllerKnowsIsRefusedNamingTheKnownOnes) {
+  const auto dir = fresh_dir("scenario-controller-unknown");
+  const auto file = write_file(dir, "s.toml", std::string(minimal) + "[control]\nreplan_intervl_s = 5\n");
+  const std::string message = error_of(file);
+  EXPECT_NE(message.find("s.toml:4:"), std::string::npos) << message;
+  EXPECT_NE(message.find("replan_intervl_s is not a known key"), std::string::npos) << message;
+  for (const char* known : {"replan_interval_s", "c2_regular", "gamma_velocity_gain_per_s", "epsilon"})
+    EXPECT_NE(message.find(known), std::string::npos) << known << ": " << message;
+  EXPECT_NE(error_of(write_file(dir, "t.toml", minimal), {"control.attraction=strong"}).find("\"qos\", \"constant\""),
+            std::string::npos);
+  const std::string mode = error_of(write_file(dir, "u.toml", minimal), {"control.mode=greedyy"});
+  EXPECT_NE(mode.find("not a known controller (known: qos, flocking, static, kmeans"), std::string::npos) << mode;
+  EXPECT_NE(mode.find("--set control.mode=greedyy"), std::string::npos) << mode;
+}
+
+TEST(ScenarioControllerKeys, EveryControllersKeysAreListedWithTheirController) {
+  std::map<std::string, std::string> controller_of;
+  for (const ScenarioKey& k : scenario_keys())
+    if (k.section == "control") controller_of[k.key] = k.controller;
+  EXPECT_EQ(controller_of.at("replan_interval_s"), "kmeans");
+  EXPECT_EQ(controller_of.at("c2_regular"), "qos");
+  EXPECT_EQ(controller_of.at("gamma_velocity_gain_per_s"), "flocking");
+  EXPECT_EQ(controller_of.at("epsilon"), "");  // shared
+  EXPECT_EQ(controller_of.at("switch_interval_s"), "");  // Algorithm 1, for any controller
 }
 
 TEST(Scenario, FailuresThatLeaveNoUavAreRefused) {
