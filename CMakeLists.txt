@@ -14,6 +14,15 @@ option(UAVCOSIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBe
 option(UAVCOSIM_BUILD_TESTS "Build the test suite" ON)
 option(UAVCOSIM_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
 option(UAVCOSIM_BUILD_COSIM "Build the SUMO co-simulation (needs Debian's sumo package)" ON)
+option(UAVCOSIM_PYTHON "Build the \"python\" controller (pybind11 embedding: pybind11-dev, python3-dev, python3-numpy)" ON)
+set(UAVCOSIM_CONTROLLERS "" CACHE STRING
+  "Folders of user controllers (a ;-list): every .cpp in each is compiled into uavcosim (docs/controllers-user.md)")
+# Debian's own interpreter, even when another python3 (pyenv, a venv) comes first on PATH: the embedded
+# Python must be the one whose headers, libpython and numpy Debian installed together.
+set(UAVCOSIM_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter to embed and to run test scripts with")
+set(Python3_EXECUTABLE ${UAVCOSIM_PYTHON_EXECUTABLE})
+set(Python_EXECUTABLE ${UAVCOSIM_PYTHON_EXECUTABLE})
+set(PYTHON_EXECUTABLE ${UAVCOSIM_PYTHON_EXECUTABLE})
 
 add_library(uavcosim_warnings INTERFACE)
 target_compile_options(uavcosim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

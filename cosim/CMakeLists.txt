@@ -20,5 +20,44 @@ target_link_libraries(cosim
 target_compile_definitions(cosim PRIVATE
   UAVCOSIM_PLOT_SCRIPT_DEFAULT="${PROJECT_SOURCE_DIR}/cosim/plot/uavcosim_plot.py")
 
+# Controllers that register themselves when the program starts (UAVCOSIM_REGISTER_CONTROLLER) are OBJECT
+# libraries linked straight into each program: a static library's member that nothing refers to would be
+# dropped by the linker, and its registration with it. The list is a global property, so that the test
+# binary (tests/CMakeLists.txt) links the same ones.
+set(controller_libraries)
+
+# The "python" controller (src/controllers/python_controller.cpp): a class in a Python module flies the swarm.
+if(UAVCOSIM_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_library(cosim_python_controller OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/src/controllers/python_controller.cpp)
+  target_link_libraries(cosim_python_controller PUBLIC uav pybind11::embed PRIVATE uavcosim_warnings)
+  list(APPEND controller_libraries cosim_python_controller)
+endif()
+
+# A user's controllers: every .cpp of every folder of UAVCOSIM_CONTROLLERS (relative folders: to the source
+# tree). No project file is edited to add one; re-run cmake after adding a file to a folder already listed
+# (CONFIGURE_DEPENDS notices it at the next build).
+set(user_controller_sources)
+foreach(folder IN LISTS UAVCOSIM_CONTROLLERS)
+  get_filename_component(folder_abs "${folder}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+  if(NOT IS_DIRECTORY "${folder_abs}")
+    message(FATAL_ERROR "UAVCOSIM_CONTROLLERS: ${folder} is not a folder")
+  endif()
+  file(GLOB folder_sources CONFIGURE_DEPENDS "${folder_abs}/*.cpp")
+  if(NOT folder_sources)
+    message(WARNING "UAVCOSIM_CONTROLLERS: ${folder} holds no .cpp file")
+  endif()
+  list(APPEND user_controller_sources ${folder_sources})
+endforeach()
+if(user_controller_sources)
+  message(STATUS "uavcosim: user controllers: ${user_controller_sources}")
+  add_library(uavcosim_user_controllers OBJECT ${user_controller_sources})
+  # The same warnings-as-errors as the project's own code: CI compiles the shipped example with them.
+  target_link_libraries(uavcosim_user_controllers PUBLIC uav PRIVATE uavcosim_warnings)
+  list(APPEND controller_libraries uavcosim_user_controllers)
+endif()
+set_property(GLOBAL PROPERTY UAVCOSIM_CONTROLLER_LIBRARIES ${controller_libraries})
+
 add_executable(uavcosim ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
-target_link_libraries(uavcosim PRIVATE cosim CLI11::CLI11 fmt::fmt uavcosim_warnings)
+target_link_libraries(uavcosim PRIVATE cosim ${controller_libraries} CLI11::CLI11 fmt::fmt uavcosim_warnings)

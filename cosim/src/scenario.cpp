@@ -853,6 +853,15 @@ Scenario load_scenario(const std::filesystem::path& file, const std::vector<std:
       throw ScenarioError(e.what());
     }
   }
+  // The selected controller's own checks beyond its keys' declarations (a Python module that must import
+  // and define its class): refused now, before a run writes anything.
+  if (const uav::ControllerInfo* info = uav::find_controller(s.swarm.control.mode); info && info->check) {
+    try {
+      info->check(uav::setup_for(*info, s.swarm, s.uav_count));
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(name + ": " + e.what());
+    }
+  }
   return s;
 }
 
