@@ -6,11 +6,9 @@ gtest_discover_tests(uav_tests DISCOVERY_TIMEOUT 60)
 
 if(UAVCOSIM_BUILD_COSIM)
   file(GLOB cosim_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cosim/*_test.cpp)
-  # The Python controller's tests run only in a build with it and without the sanitizers (embedded
-  # Python's own allocations are not ours to chase; lsan-python.supp silences them where Python does run).
-  if(UAVCOSIM_SANITIZE OR NOT UAVCOSIM_PYTHON)
-    list(FILTER cosim_test_sources EXCLUDE REGEX ".*/python_controller_test\\.cpp$")
-  endif()
+  # The user-controller tests (UAVCOSIM_CONTROLLERS, the "python" controller) are a binary of their own,
+  # controller_tests, below.
+  list(FILTER cosim_test_sources EXCLUDE REGEX ".*/(python|user)_controller_test\\.cpp$")
   if(cosim_test_sources)
     add_executable(cosim_tests ${cosim_test_sources})
     # zlib: the plot tests decode the PNG figures to check that they are not blank.
@@ -26,8 +24,26 @@ if(UAVCOSIM_BUILD_COSIM)
     # Leak detection is off for these: SUMO itself leaks 1-3 KB of xerces/ICU memory at every load
     # (seen under ASan, none of it ours); address and UB errors still fail the tests.
     gtest_discover_tests(cosim_tests DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-python.supp")
+      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endif()
+  # The self-registering controllers' tests: the shipped C++ example (skipped unless UAVCOSIM_CONTROLLERS
+  # holds examples/controllers) and the "python" controller. The Python tests run only in a build with it
+  # and without the sanitizers (embedded Python's own allocations are not ours to chase; where Python does
+  # run under ASan, lsan-python.supp silences them).
+  set(controller_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/cosim/user_controller_test.cpp)
+  if(UAVCOSIM_PYTHON AND NOT UAVCOSIM_SANITIZE)
+    list(APPEND controller_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/cosim/python_controller_test.cpp)
+  endif()
+  add_executable(controller_tests ${controller_test_sources})
+  get_property(controller_libraries GLOBAL PROPERTY UAVCOSIM_CONTROLLER_LIBRARIES)
+  target_link_libraries(controller_tests PRIVATE cosim ${controller_libraries} GTest::gtest_main uavcosim_warnings)
+  target_compile_definitions(controller_tests PRIVATE
+    UAVCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    UAVCOSIM_BINARY="$<TARGET_FILE:uavcosim>")
+  add_dependencies(controller_tests uavcosim)
+  gtest_discover_tests(controller_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-python.supp")
+
   # The sweep's Slurm front end against a real single-node Slurm started by the test (exit 77: skipped,
   # with the reason, where slurm-wlm/munge are missing or we are not root).
   add_test(NAME Sweep.SlurmJobArrayGivesTheSameSweepCsv

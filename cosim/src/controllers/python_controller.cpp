@@ -384,10 +384,24 @@ void start_python() {
   static std::once_flag once;
   std::call_once(once, [] {
     if (Py_IsInitialized()) return;  // Someone else embeds Python in this process.
-    ::setenv("PYTHONHASHSEED", "0", 0);  // Deterministic str hashes (set iteration order) unless asked otherwise.
+    // pybind11's own configuration (isolated from the user's site, environment variables read), with
+    // two changes: no signal handlers (Ctrl-C keeps stopping the run as without Python) and a fixed hash
+    // seed, so that str hashes (set iteration order) repeat from run to run: PYTHONHASHSEED, 0 unless set
+    // ("random": randomised, as Python's default).
+    PyConfig config;
+    PyConfig_InitIsolatedConfig(&config);
+    config.isolated = 0;
+    config.use_environment = 1;
+    config.install_signal_handlers = 0;
+    const char* seed = std::getenv("PYTHONHASHSEED");
+    if (seed == nullptr || std::string(seed) != "random") {
+      config.use_hash_seed = 1;
+      config.hash_seed = seed ? std::strtoul(seed, nullptr, 10) : 0UL;
+    }
     // Leaked on purpose: the interpreter lives until the process ends and is never finalised (numpy cannot
-    // be initialised twice). No signal handlers: Ctrl-C keeps stopping the run as without Python.
-    static py::scoped_interpreter* interpreter = new py::scoped_interpreter(/*init_signal_handlers=*/false);
+    // be initialised twice in one process).
+    static py::scoped_interpreter* interpreter =
+        new py::scoped_interpreter(&config, 0, nullptr, /*add_program_dir_to_path=*/false);
     (void)interpreter;
     py::module_::import("_uavcosim");  // The State class.
     // Release the GIL: every call takes it (py::gil_scoped_acquire), from whichever thread it runs on.

@@ -23,8 +23,8 @@
 
 namespace cosim {
 
-/// Starts the embedded interpreter once per process (thread-safe; later calls do nothing). Sets
-/// PYTHONHASHSEED=0 unless it is set, so that set and dict-of-str orders repeat from run to run.
+/// Starts the embedded interpreter once per process (thread-safe; later calls do nothing), with the hash
+/// seed PYTHONHASHSEED (0 unless set), so that str hashes and set orders repeat from run to run.
 void start_python();
 
 /// The registration of "python" (also done by the static registration in python_controller.cpp; this
