@@ -9,6 +9,7 @@ packages=(
   sumo sumo-tools xvfb xauth
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpugixml-dev zlib1g-dev
   python3 python3-matplotlib ffmpeg parallel
+  pybind11-dev python3-dev python3-numpy
   slurm-wlm munge
 )
 
