@@ -171,7 +171,7 @@ Names names_of(const uav::ControllerSetup& setup) {
   Names n{setup.options.text("module"), setup.options.text("class_name"), setup.options.text("params")};
   if (n.module.empty())
     throw std::invalid_argument("[control.python] module is missing: the Python file that defines the controller class "
-                                "(mode = \"python\", docs/controllers-user.md)");
+                                "(mode = \"python\", docs/controllers.md)");
   return n;
 }
 
@@ -247,7 +247,7 @@ class PythonController final : public uav::Controller {
   }
 
   static std::string description() {
-    return "Python: a class in a Python module flies the swarm (docs/controllers-user.md); numpy views of each step.";
+    return "Python: a class in a Python module flies the swarm (docs/controllers.md); numpy views of each step.";
   }
 
   static void check(const uav::ControllerSetup& setup) {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file python_controller.h
-/// The "python" controller: a class in a Python module flies the swarm (docs/controllers-user.md).
+/// The "python" controller: a class in a Python module flies the swarm (docs/controllers.md).
 ///
 ///     [control]
 ///     mode = "python"
