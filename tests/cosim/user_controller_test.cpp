@@ -2,6 +2,7 @@
 // (examples/controllers/greedy.cpp) is registered, selectable by mode, its keys listed and checked.
 // Skipped in a build whose UAVCOSIM_CONTROLLERS does not hold examples/controllers.
 
+#include "cosim/sweep.h"
 #include "uav/controller_registry.h"
 
 #include "test_support.h"
@@ -20,6 +21,17 @@ const std::filesystem::path greedy_scenario = fixture("controllers/greedy.toml")
 #define SKIP_WITHOUT_GREEDY()                                                                                  \
   if (uav::find_controller("greedy") == nullptr)                                                               \
   GTEST_SKIP() << "examples/controllers is not in UAVCOSIM_CONTROLLERS"
+
+// The error of loading a sweep over greedy's scenario with `axes` (empty when it loads).
+std::string error_of_sweep(const std::filesystem::path& dir, const std::string& axes) {
+  const auto file = write_file(dir, "bad.sweep.toml", "base = '" + greedy_scenario.string() + "'\n[axes]\n" + axes + "\n");
+  try {
+    (void)plan_sweep(load_sweep(file));
+  } catch (const SweepError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 CommandResult run_greedy(const std::filesystem::path& out, const std::string& extra = "") {
   return run_uavcosim("run '" + greedy_scenario.string() + "' --out '" + out.string() + "' --quiet " + extra);
@@ -90,6 +102,24 @@ TEST(UserController, GreedyUndeclaredKeyIsRefused) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("speed"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(UserController, ASweepMixesModesAndTakesAUserControllersKeyAsAnAxis) {
+  SKIP_WITHOUT_GREEDY();
+  const auto dir = fresh_dir("greedy-sweep");
+  const auto file = write_file(dir, "mixed.sweep.toml",
+                               "base = '" + greedy_scenario.string() + "'\n[set]\n\"run.duration_s\" = 2.0\n[axes]\n"
+                               "\"control.mode\" = [\"qos\", \"greedy\"]\n\"control.greedy.speed_mps\" = [5.0, 8.0]\n");
+  const SweepPlan plan = plan_sweep(load_sweep(file));
+  ASSERT_EQ(plan.runs.size(), 4U);
+  const CommandResult r = run_uavcosim("sweep '" + file.string() + "' --out '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Every run recorded the greedy key, whichever controller flew it.
+  for (const PlannedRun& run : plan.runs) {
+    const nlohmann::json summary = read_json(dir / "out" / "runs" / run.id / "summary.json");
+    EXPECT_TRUE(summary["config"]["control"].contains("greedy")) << run.id;
+  }
+  EXPECT_NE(error_of_sweep(dir, "\"control.greedy.sped_mps\" = [5.0]"), "");
 }
 
 }  // namespace

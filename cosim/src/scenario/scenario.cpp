@@ -83,7 +83,13 @@ void check(bool ok, const std::string& file, const std::string& section, const s
 
 json Scenario::resolved() const {
   json out = json::object();
-  for (const Binding& b : bindings()) out[b.doc.section][b.doc.key] = b.write(*this);
+  for (const Binding& b : bindings()) {
+    // [control.<name>] nests under control, as the file writes it: config.control.greedy.speed_mps.
+    if (b.doc.section.starts_with("control."))
+      out["control"][b.doc.section.substr(8)][b.doc.key] = b.write(*this);
+    else
+      out[b.doc.section][b.doc.key] = b.write(*this);
+  }
   json events = json::array();
   for (const uav::FailureEvent& e : failures) {
     json event = {{"time_s", e.time_s}};
