@@ -178,7 +178,9 @@ class Scripted : public Controller {
     seen_positions_m.push_back(view.state.positions_m);
     switches = requests;
   }
+  double power_at_100m_mw = -1.0;
   void control(const ControlView& view, ControlTerms& out) override {
+    if (view.power) power_at_100m_mw = view.power->at_sq(100.0 * 100.0);
     control_times_s.push_back(view.time_s);
     seen_positions_m.push_back(view.state.positions_m);
     out.total = input;
@@ -224,6 +226,9 @@ TEST(SwarmChecksTheController, BothCallsSeeTheSameFrozenStateBeforeAnyoneMoves) 
   ASSERT_EQ(controller->seen_positions_m.size(), 6u);
   for (std::size_t k = 0; k < 6; k += 2) EXPECT_EQ(controller->seen_positions_m[k], controller->seen_positions_m[k + 1]);
   EXPECT_GT(swarm.state().positions_m(0, 0), 0.0);  // and its input was integrated
+  // The link budget the rates were computed with.
+  const SwarmParams defaults;
+  EXPECT_EQ(controller->power_at_100m_mw, ReceivedPowerTable(defaults.radio, defaults.fleet.altitude_m).at_sq(1e4));
 }
 
 TEST(SwarmChecksTheController, AWrongShapeIsRefusedNamingTheController) {

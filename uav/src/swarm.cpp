@@ -118,7 +118,7 @@ Swarm::Swarm(SwarmParams params, SwarmState initial, std::unique_ptr<Controller>
 
 ControlView Swarm::view() const {
   return {now_s_, users_time_s_, *users_, state_, association_, qos_, params_.fleet, params_.dynamics,
-          params_.radio, params_.threads};
+          params_.radio, params_.threads, &power_};
 }
 
 void Swarm::evaluate(const Users& users, double now_s, double users_time_s) {

@@ -68,6 +68,10 @@ struct ControlView {
   const RadioParams& radio;        ///< The link budget (radio.h); radio.channels = K.
   int threads = 1;                 ///< Worker threads the swarm uses (0: one per core); results must not
                                    ///< depend on it.
+  /// The link budget as the swarm evaluated it: P_r [mW] at any horizontal distance (radio.h), so a
+  /// controller can predict a user's SINR at another UAV position with the rates' own numbers. Always
+  /// set by the swarm; null only in views a test builds by hand.
+  const ReceivedPowerTable* power = nullptr;
 
   /// The distributed view: each UAV's users within range. Built on first use, then kept for this view.
   [[nodiscard]] const UsersInRange& users_in_range() const;
