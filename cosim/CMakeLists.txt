@@ -15,7 +15,16 @@ file(GLOB_RECURSE cosim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 list(FILTER cosim_sources EXCLUDE REGEX ".*/main\\.cpp$")
 # Controllers in src/controllers/ register themselves: they are OBJECT libraries of their own (below).
 list(FILTER cosim_sources EXCLUDE REGEX ".*/src/controllers/.*")
-add_library(cosim STATIC ${cosim_sources})
+# Which build a binary is (summary.json's build_id, docs/outputs.md): the version and git state, written at
+# every build into a generated .cpp that changes, and so recompiles and relinks, only when they do.
+set(build_info_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(cosim_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${build_info_cpp} -DVERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${build_info_cpp}
+  VERBATIM)
+add_library(cosim STATIC ${cosim_sources} ${build_info_cpp})
+add_dependencies(cosim cosim_build_info)
 target_include_directories(cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Internal headers are named by their folder under src/ ("sumo/sumo_common.h"); they are not installed or public.
 target_include_directories(cosim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -11,7 +11,8 @@ comes from this script. It prints Markdown, each table in a region
 
 and with --fill PAGE replaces the regions of PAGE that this study makes (scripts/page_regions.py), so
 scripts/study.sh regenerates the page without copying by hand. A run is reused when its folder holds a
-complete run of the same binary (sha256) with the same overrides.
+complete run of the same build with the same overrides: the rule of `uavcosim sweep` (docs/sweeps.md),
+its summary.json's build_id equal to the binary's (`uavcosim --build-id`).
 
     scripts/reading-study.py ablation [--seeds N]   # robust minus each departure (--paper-plus: paper plus each)
     scripts/reading-study.py verdict  [--seeds N]   # both readings x K = 4, 8, 16 on the paper's settings
@@ -27,7 +28,6 @@ cells are mean ± standard deviation over the seeds. Runs already complete in --
 import argparse
 import concurrent.futures
 import csv
-import hashlib
 import json
 import os
 import statistics
@@ -267,22 +267,32 @@ def timeline(a):
     return {"timeline": "\n".join(lines)}
 
 
-_BINARY_SHA256 = {}
+_BUILD_ID = {}
 
 
-def binary_sha256(binary):
-    if binary not in _BINARY_SHA256:
-        _BINARY_SHA256[binary] = hashlib.sha256(open(binary, "rb").read()).hexdigest()
-    return _BINARY_SHA256[binary]
+def build_id(binary):
+    """The build_id that `binary` writes into its summaries (`uavcosim --build-id`)."""
+    if binary not in _BUILD_ID:
+        _BUILD_ID[binary] = json.loads(subprocess.run([binary, "--build-id"], check=True, stdout=subprocess.PIPE,
+                                                      text=True).stdout)
+    return _BUILD_ID[binary]
+
+
+def is_done(summary_file, binary):
+    """uavcosim's own rule (docs/sweeps.md): complete, and written by this very build."""
+    try:
+        summary = json.load(open(summary_file))
+    except (OSError, ValueError):
+        return False
+    return summary.get("status") == "complete" and summary.get("build_id") == build_id(binary)
 
 
 def run(binary, scenario, out, sets):
-    """One run, reused when `out` holds a complete run of the same binary with the same overrides."""
+    """One run, reused when `out` holds a complete run of the same build with the same overrides."""
     summary = os.path.join(out, "summary.json")
     stamp = os.path.join(out, "study-run.json")
-    key = {"binary_sha256": binary_sha256(binary), "scenario": scenario, "sets": sets}
-    fresh = not (os.path.exists(summary) and json.load(open(summary)).get("status") == "complete" and
-                 os.path.exists(stamp) and json.load(open(stamp)) == key)
+    key = {"scenario": scenario, "sets": sets}
+    fresh = not (is_done(summary, binary) and os.path.exists(stamp) and json.load(open(stamp)) == key)
     if fresh:
         cmd = [binary, "run", os.path.join(ROOT, scenario), "--out", out, "--quiet", "--set", "run.threads=1",
                "--set", "run.record_users_every_s=0"]

@@ -7,9 +7,9 @@
 # STUDY_SKIP_READING=1). Only the prose is written by hand: check it against the new tables.
 # From nothing, on the 2-core machine of docs/performance.md with nothing else running: 16 minutes (940 s) for
 # the sweeps, 18 minutes (1,100 s) for reading-study.py, 34 minutes (2,059 s) in all (measured 2026-12-13).
-#   scripts/study.sh [OUT]        # default out/study; use a fresh OUT after a rebuild: a sweep folder
-#                                 # reuses its complete runs whatever binary wrote them (reading-study.py
-#                                 # reuses a run only from the same binary)
+#   scripts/study.sh [OUT]        # default out/study; rerun to resume: a sweep folder and reading-study.py
+#                                 # reuse a complete run only of the same build (summary.json build_id) and
+#                                 # redo the others (after a rebuild: all of them, into the same OUT)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/study}

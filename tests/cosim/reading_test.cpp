@@ -52,7 +52,10 @@ TEST(RobustReading, ASwarmStartingAKilometreAwayFindsAndServesTheCrowd) {
     if (std::stod(rows[r][3]) > 0.0 || std::stod(rows[r][4]) > 0.0) first_served_s = std::stod(rows[r][0]);
   EXPECT_GT(first_served_s, 30.0);  // it did have to fly there
   EXPECT_LT(first_served_s, 90.0);
-  EXPECT_TRUE(run.summary["warnings"].empty());
+  // No out-of-range warning: the robust reading seeks the crowd. Only the one that any run serving nobody
+  // for 30 s in a row gets (cosim.h), should its flight have taken that long after the first walker came.
+  for (const json& w : run.summary["warnings"])
+    EXPECT_EQ(w.get<std::string>().rfind("no UAV served any user from t = ", 0), 0U) << w;
 }
 
 TEST(PaperReading, ASwarmStartingOutOfRangeOfEveryUserIsWarnedAboutAndNeverServesThem) {
@@ -61,7 +64,11 @@ TEST(PaperReading, ASwarmStartingOutOfRangeOfEveryUserIsWarnedAboutAndNeverServe
   EXPECT_EQ(run.summary["config"]["control"]["reading"], "paper");
   EXPECT_NE(run.command.output.find("warning: at t = "), std::string::npos) << run.command.output;
   EXPECT_NE(run.command.output.find("reading = \"robust\""), std::string::npos) << run.command.output;
-  ASSERT_EQ(run.summary["warnings"].size(), 1u);
+  // The out-of-range warning at the first step, and the one of nobody served for 30 s in a row (cosim.h).
+  ASSERT_EQ(run.summary["warnings"].size(), 2u);
+  EXPECT_EQ(run.summary["warnings"][0].get<std::string>().rfind("at t = ", 0), 0U) << run.summary["warnings"];
+  EXPECT_EQ(run.summary["warnings"][1].get<std::string>().rfind("no UAV served any user from t = ", 0), 0U)
+      << run.summary["warnings"];
   EXPECT_EQ(run.summary["time_averaged"]["premium"]["served_frac"].get<double>(), 0.0);
   EXPECT_EQ(run.summary["time_averaged"]["regular"]["served_frac"].get<double>(), 0.0);
 }

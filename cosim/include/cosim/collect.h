@@ -36,14 +36,19 @@ struct SweepMetric {
 [[nodiscard]] const std::vector<SweepMetric>& sweep_metrics();
 
 struct CollectOutcome {
-  std::size_t planned = 0, complete = 0;
+  std::size_t planned = 0, complete = 0;  ///< `complete` includes the runs of another build kept (reuse_other_builds).
+  std::size_t other_build = 0;             ///< Complete runs of another build, kept (reuse_other_builds).
   std::vector<std::string> failed_ids;      ///< Runs whose last attempt failed.
   std::vector<std::string> unfinished_ids;  ///< Runs never run, interrupted or still running.
   std::filesystem::path sweep_csv;
 };
 
 /// Reads the plan and every run's summary.json in `sweep_dir` and writes `sweep.csv` and `failed.csv`
-/// (atomically). Throws SweepError when `sweep_dir` is not a sweep folder.
-CollectOutcome collect_sweep(const std::filesystem::path& sweep_dir);
+/// (atomically). A complete run of another build (sweep_runner.h, RunState::other_build) is refused, so
+/// that one sweep.csv never mixes two builds' results: SweepError naming the run and both builds, and
+/// nothing written. With `reuse_other_builds` such runs count as complete, and sweep.csv's
+/// `runs_other_build` says how many of each point's are. Throws SweepError when `sweep_dir` is not a
+/// sweep folder.
+CollectOutcome collect_sweep(const std::filesystem::path& sweep_dir, bool reuse_other_builds = false);
 
 }  // namespace cosim

@@ -11,6 +11,7 @@
 ///     swarm  ← Swarm(model, initial placement); failures ← FailureSchedule(events, seed)
 ///     step SUMO alone for run.warmup_s; t0 ← source.time  # the swarm's start
 ///     while source.time − t0 < run.duration_s:
+///         stop requested (Ctrl-C)? → failed summary, RunInterrupted  # checked before each step
 ///         live.show(newest published view)       # --gui only, if one came since: POIs and polygons,
 ///                                                #   drawn with SUMO's next frame; never read back
 ///         source.step()                          # SUMO advances to t = t0 + kΔ
@@ -25,6 +26,7 @@
 ///                 record(t)                      # timeseries + uavs every step, users every
 ///                                                #   record_users_every_s: rates of exactly the
 ///                                                #   positions written in the same rows
+///                 warn once if nobody served for 30 s in a row while users were there (any controller)
 ///                 publish view(t)                # --gui only: a copy of the UAVs (positions,
 ///                                                #   channels, alive) and served premium users
 ///             swarm.advance(h)                   # control from the frozen state → integrate
@@ -55,10 +57,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 namespace cosim {
 
@@ -88,12 +92,37 @@ using ProgressCallback = std::function<void(const Progress&)>;
 [[nodiscard]] std::unique_ptr<PersonSource> open_person_source(const Scenario& scenario, const std::filesystem::path& out_dir,
                                                                const std::optional<GuiOptions>& gui = std::nullopt);
 
+/// Thrown by run_cosimulation when asked to stop (`stop`, e.g. Ctrl-C through SigintStop): the run ended
+/// at the step it had reached, its CSVs left as `.partial` files and its summary.json "failed" with
+/// `error` = what(), "interrupted at t = 42.0 s of 300 s".
+class RunInterrupted : public std::runtime_error {
+ public:
+  RunInterrupted(double time_s, double duration_s);
+  double time_s;      ///< Simulated time the swarm had reached, since its start [s].
+  double duration_s;  ///< The run's duration [s].
+};
+
+/// While alive, SIGINT (Ctrl-C) sets requested() instead of ending the process, so that a run can stop
+/// between two steps and say where it stopped; a second SIGINT ends the process as before (the handler
+/// is installed once: the default action comes back with the first). Restores the previous handler.
+class SigintStop {
+ public:
+  SigintStop();
+  ~SigintStop();
+  SigintStop(const SigintStop&) = delete;
+  SigintStop& operator=(const SigintStop&) = delete;
+  /// True once SIGINT came.
+  [[nodiscard]] const std::atomic<bool>& requested() const;
+};
+
 /// Runs `scenario` against `source` (from open_person_source, or any PersonSource), writing outputs to `out_dir`;
 /// draws the swarm in `source.live_view()` when it has one.
 /// Returns the summary written to summary.json. On any error, writes a failed summary and rethrows.
-/// A run without crowd keys removes the crowd/ folder an earlier run left in `out_dir`.
+/// When `stop` is set (checked before every SUMO step), ends the run there with a failed summary and
+/// throws RunInterrupted; so does any error that follows a stop (a sumo-gui that got the same Ctrl-C).
+/// A run without crowd keys removes the files of `out_dir`/crowd/ an earlier run wrote (route_overrides.h).
 nlohmann::json run_cosimulation(const Scenario& scenario, PersonSource& source, const std::filesystem::path& out_dir,
-                                const ProgressCallback& progress = {});
+                                const ProgressCallback& progress = {}, const std::atomic<bool>* stop = nullptr);
 
 /// The link-budget report of a scenario's targets: best rate, per-class reach and feasibility.
 [[nodiscard]] nlohmann::json link_budget_report(const Scenario& scenario);

@@ -56,6 +56,11 @@ class CrowdOverrideError : public std::runtime_error {
 /// The run's folder for changed input files, relative to its output folder.
 inline constexpr const char* crowd_folder = "crowd";
 
+/// The list of the files a run wrote to crowd/ (their names, one a line), in crowd/: what the next run
+/// in the same folder may remove. The folder is the user's as much as the run's: their own files there
+/// are never touched.
+inline constexpr const char* crowd_manifest = ".uavcosim-written";
+
 /// One crowd key.
 struct CrowdOverride {
   std::string element;    ///< XML tag, e.g. "personFlow".
@@ -123,12 +128,19 @@ class CrowdDocuments {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Writes every changed document to `out_dir`/crowd/ (created fresh: files an earlier run left there
-/// go) and returns the SUMO arguments that load the new lists: `--route-files` and/or
+/// Writes every changed document to `out_dir`/crowd/, and their names to its manifest (crowd_manifest),
+/// after removing the files an earlier run wrote there (remove_crowd_files; nothing else in crowd/ is
+/// touched), and returns the SUMO arguments that load the new lists: `--route-files` and/or
 /// `--additional-files` with the list's every file, the changed ones at their written path and the
 /// others at their original absolute path. Nothing changed: writes nothing and returns {}.
 /// Throws CrowdOverrideError naming the file that cannot be written.
 [[nodiscard]] std::vector<std::string> write_crowd_files(const CrowdDocuments& documents, const std::filesystem::path& out_dir);
+
+/// Removes the files `out_dir`/crowd/'s manifest lists (an earlier run's, by name, only inside crowd/),
+/// the manifest, and crowd/ itself if that leaves it empty; files the manifest does not list (the
+/// user's own) stay. No manifest: nothing is removed. Throws CrowdOverrideError when a listed file
+/// cannot be removed.
+void remove_crowd_files(const std::filesystem::path& out_dir);
 
 /// Load time: reads the files of `sumocfg` and applies `overrides` in memory, writing nothing; returns
 /// the changes. Throws CrowdOverrideError.

@@ -14,6 +14,7 @@ struct SweepCommand {
   int jobs = 0;          ///< Runs at a time, 0 = one per core (with `emit = "slurm"`: the array's limit, 0 = none).
   std::string emit;      ///< "" (run here), "jobs" (print GNU parallel commands) or "slurm" (write slurm.sh).
   bool quiet = false;    ///< No progress line and no closing table.
+  bool reuse_other_builds = false;  ///< Keep complete runs of another build (sweep_runner.h) instead of redoing them.
 };
 
 /// `uavcosim sweep`: plans (or extends) the sweep in `out_dir`, then runs what is unfinished here and
@@ -22,10 +23,12 @@ struct SweepCommand {
 int sweep_command(const SweepCommand& command);
 
 /// `uavcosim collect DIR`: writes sweep.csv and failed.csv. Returns 0 when every planned run is
-/// complete, 1 otherwise (the files are written either way, with the counts of each point).
-int collect_command(const std::filesystem::path& sweep_dir);
+/// complete, 1 otherwise (the files are written either way, with the counts of each point). A complete
+/// run of another build is refused (SweepError, nothing written) unless `reuse_other_builds`.
+int collect_command(const std::filesystem::path& sweep_dir, bool reuse_other_builds = false);
 
-/// `uavcosim task DIR ID`: runs one planned run (what the emitted jobs call). Returns its exit code.
-int task_command(const std::filesystem::path& sweep_dir, const std::string& run_id);
+/// `uavcosim task DIR ID`: runs one planned run (what the emitted jobs call), redoing a complete run of
+/// another build unless `reuse_other_builds`. Returns its exit code.
+int task_command(const std::filesystem::path& sweep_dir, const std::string& run_id, bool reuse_other_builds = false);
 
 }  // namespace cosim

@@ -3,6 +3,7 @@
 // `task` plan, run and aggregate many runs (sweep_commands.h); `plot` draws the figures of a run's or
 // a sweep's outputs (plot_command.h).
 
+#include "cosim/build_id.h"
 #include "cosim/cosim.h"
 #include "cosim/plot_command.h"
 #include "cosim/scenario.h"
@@ -116,6 +117,13 @@ class ProgressLine {
 int main(int argc, char** argv) {
   CLI::App app{"uavcosim: UAV small cells serving a SUMO crowd (Wang & Farooq's QoS-driven swarm)"};
   app.require_subcommand(1);
+  // `uavcosim --build-id`: this binary's summary.json build_id as JSON, for scripts that reuse runs
+  // (scripts/reading-study.py). Answered while parsing, before the subcommand is required.
+  app.add_flag_callback("--build-id", [] {
+       fmt::print("{}\n", cosim::current_build_id().dump());
+       throw CLI::Success();
+     }, "Print this binary's build_id (summary.json) as JSON and exit")
+      ->trigger_on_parse();
 
   std::string scenario_path, out_dir, mode;
   std::vector<std::string> overrides;
@@ -152,13 +160,18 @@ int main(int argc, char** argv) {
   sweep->add_option("--emit", sweep_args.emit, "Plan only, and print GNU parallel commands (jobs) or write slurm.sh (slurm)")
       ->check(CLI::IsMember({"jobs", "slurm"}));
   sweep->add_flag("--quiet", sweep_args.quiet, "No progress line");
+  const char* const reuse_help = "Keep complete runs of another build (summary.json build_id) instead of redoing them";
+  sweep->add_flag("--reuse-other-builds", sweep_args.reuse_other_builds, reuse_help);
+  bool reuse_other_builds = false;
 
   CLI::App* collect = app.add_subcommand("collect", "Aggregate a sweep folder into sweep.csv (mean, sd, 95 % CI)");
   collect->add_option("dir", sweep_dir, "Sweep folder")->required();
+  collect->add_flag("--reuse-other-builds", reuse_other_builds, reuse_help);
 
   CLI::App* task = app.add_subcommand("task", "Run one planned run of a sweep (what --emit jobs/slurm call)");
   task->add_option("dir", sweep_dir, "Sweep folder")->required();
   task->add_option("id", run_id, "Run id (plan.csv)")->required();
+  task->add_flag("--reuse-other-builds", reuse_other_builds, reuse_help);
 
   cosim::PlotCommand plot_args;
   CLI::App* plot = app.add_subcommand("plot", "Figures of a run's or a sweep's outputs into DIR/figures/ (PNG, SVG)");
@@ -195,8 +208,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*sweep) return cosim::sweep_command(sweep_args);
-    if (*collect) return cosim::collect_command(sweep_dir);
-    if (*task) return cosim::task_command(sweep_dir, run_id);
+    if (*collect) return cosim::collect_command(sweep_dir, reuse_other_builds);
+    if (*task) return cosim::task_command(sweep_dir, run_id, reuse_other_builds);
     if (*plot) return cosim::plot_command(plot_args);
     if (!mode.empty()) overrides.push_back("control.mode=" + mode);
     const cosim::Scenario scenario = cosim::load_scenario(scenario_path, overrides);
@@ -209,7 +222,16 @@ int main(int argc, char** argv) {
     auto source = cosim::open_person_source(scenario, out_dir, gui ? std::optional(gui_options) : std::nullopt);
     cosim::ProgressCallback progress;
     if (!quiet && isatty(STDERR_FILENO)) progress = ProgressLine{};
-    const json summary = cosim::run_cosimulation(scenario, *source, out_dir, progress);
+    json summary;
+    try {
+      const cosim::SigintStop sigint;  // Ctrl-C: the run stops between steps and says so, below
+      summary = cosim::run_cosimulation(scenario, *source, out_dir, progress, &sigint.requested());
+    } catch (const cosim::RunInterrupted& e) {
+      // A progress line ends with the run: without this newline the shell's prompt would follow it.
+      fmt::print(stderr, "{}uavcosim: {}: outputs left as .partial files in {}; rerun to redo\n", progress ? "\n" : "",
+                 e.what(), out_dir);
+      return 130;
+    }
     if (!quiet) print_summary(summary, out_dir);
     return 0;
   } catch (const std::exception& e) {

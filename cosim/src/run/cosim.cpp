@@ -1,5 +1,6 @@
 #include "cosim/cosim.h"
 
+#include "cosim/build_id.h"
 #include "cosim/static_source.h"
 #include "run/run_statistics.h"
 
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <csignal>
 #include <deque>
 #include <exception>
 #include <limits>
@@ -236,6 +238,7 @@ class SwarmSide {
                                uav::backhaul_connected(state, scenario_.swarm.fleet.comm_range_m)};
     whole_.add(last_qos_, figures);
     recorded_any_ = true;
+    warn_if_nobody_served(frame.time_s);
     for (RecoveryTracker& r : recoveries_) r.add(frame.time_s, last_qos_);
     // 1e-9 s slack: frame times are sums of steps in floating point.
     if (frame.time_s - begin_s_ >= converged_from_s() - 1e-9) converged_.add(last_qos_, figures);
@@ -297,6 +300,38 @@ class SwarmSide {
     fmt::print(stderr, "uavcosim: warning: {}\n", text);
   }
 
+  // Whatever the controller, a run in which no UAV serves anyone for this long while users are there is
+  // rarely what was meant (a swarm out of reach of the crowd, or one that cannot find it), and its
+  // averages of 0 do not say why. warn_if_out_of_reach covers one controller at the first step only: a
+  // robust swarm that seeks the crowd, too slowly to arrive, gave no word at all.
+  static constexpr double nobody_served_warning_s = 30.0;
+
+  // Says once, when nobody has been served for nobody_served_warning_s of simulated time in a row
+  // while users were there (a step without users breaks the stretch: there was no one to serve).
+  void warn_if_nobody_served(double now_s) {
+    if (warned_nobody_served_) return;
+    const int users = last_qos_.premium.users + last_qos_.regular.users;
+    if (users == 0 || last_qos_.premium.served_frac > 0.0 || last_qos_.regular.served_frac > 0.0) {
+      nobody_served_since_s_.reset();
+      return;
+    }
+    if (!nobody_served_since_s_) nobody_served_since_s_ = now_s;
+    // 1e-9 s slack: frame times are sums of steps in floating point.
+    if (now_s - *nobody_served_since_s_ < nobody_served_warning_s - 1e-9) return;
+    warned_nobody_served_ = true;
+    const uav::ControlParams& control = scenario_.swarm.control;
+    const std::string controller =
+        control.mode == "qos" ? fmt::format("control.mode = \"qos\", reading = \"{}\"", uav::to_string(control.reading))
+                              : fmt::format("control.mode = \"{}\"", control.mode);
+    const std::string text = fmt::format(
+        "no UAV served any user from t = {:.1f} s to t = {:.1f} s ({:g} s in a row, {} users at the end of it; {}): "
+        "the swarm may be out of reach of the crowd (uav.comm_range_m = {:g} m) or unable to find it. Compare where "
+        "it starts ([uav] initial_box_m, initial_positions_m) with where the users are (uavs.csv, users.csv)",
+        *nobody_served_since_s_, now_s, nobody_served_warning_s, users, controller, scenario_.swarm.fleet.comm_range_m);
+    warnings_.push_back(text);
+    fmt::print(stderr, "uavcosim: warning: {}\n", text);
+  }
+
   const Scenario& scenario_;
   double begin_s_;
   long users_every_;
@@ -308,6 +343,8 @@ class SwarmSide {
   double distance_flown_m_ = 0.0;
   Eigen::Matrix2Xd last_positions_m_;
   bool checked_reach_ = false;
+  std::optional<double> nobody_served_since_s_;  // the first step of the current stretch with nobody served [s]
+  bool warned_nobody_served_ = false;
   json warnings_ = json::array();
   uav::QosMetrics last_qos_;
   json failures_fired_ = json::array();
@@ -325,16 +362,43 @@ class SwarmSide {
 
 }  // namespace
 
+namespace {
+
+std::atomic<bool> g_sigint{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "set from a signal handler");
+extern "C" void on_sigint(int) { g_sigint.store(true); }
+struct sigaction g_previous_sigint {};
+
+}  // namespace
+
+RunInterrupted::RunInterrupted(double time_s_, double duration_s_)
+    : std::runtime_error(fmt::format("interrupted at t = {:.1f} s of {:g} s", time_s_, duration_s_)),
+      time_s(time_s_),
+      duration_s(duration_s_) {}
+
+SigintStop::SigintStop() {
+  g_sigint.store(false);
+  struct sigaction action {};
+  action.sa_handler = on_sigint;
+  sigemptyset(&action.sa_mask);
+  // SA_RESTART: SUMO's and libtraci's system calls go on as if nothing came; SA_RESETHAND: a second
+  // Ctrl-C ends the process at once, should a step hang.
+  action.sa_flags = SA_RESTART | SA_RESETHAND;
+  sigaction(SIGINT, &action, &g_previous_sigint);
+}
+
+SigintStop::~SigintStop() { sigaction(SIGINT, &g_previous_sigint, nullptr); }
+
+const std::atomic<bool>& SigintStop::requested() const { return g_sigint; }
+
 json run_cosimulation(const Scenario& scenario, PersonSource& source, const std::filesystem::path& out_dir,
-                      const ProgressCallback& progress) {
+                      const ProgressCallback& progress, const std::atomic<bool>* stop) {
+  const auto stopped = [stop] { return stop != nullptr && stop->load(); };
   const auto wall_start = Clock::now();
   RunRecorder recorder(out_dir);
-  if (scenario.crowd.empty()) {
-    // Files an earlier run's crowd keys wrote: this run did not load them.
-    std::error_code ec;
-    std::filesystem::remove_all(out_dir / crowd_folder, ec);
-    if (ec) throw std::runtime_error("cannot remove old " + (out_dir / crowd_folder).string() + ": " + ec.message());
-  }
+  // Files an earlier run's crowd keys wrote: this run did not load them. Only those (by crowd/'s
+  // manifest): the rest of crowd/ is the user's.
+  if (scenario.crowd.empty()) remove_crowd_files(out_dir);
   json changes = json::array();
   for (const CrowdChange& c : scenario.crowd_changes)
     changes.push_back({{"key", c.key},
@@ -342,7 +406,8 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
                        {"file", c.file},
                        {"written", c.written},
                        {"previous", c.previous ? json(*c.previous) : json(nullptr)}});
-  json summary = {{"config", scenario.resolved()},
+  json summary = {{"build_id", current_build_id()},
+                  {"config", scenario.resolved()},
                   {"crowd_overrides", changes},
                   {"scenario_file", scenario.file.string()},
                   {"sumo_version", source.version()},
@@ -353,7 +418,10 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     const double step_s = source.step_length_s();
     // Warm-up: SUMO alone, so a city that starts empty holds its crowd when the swarm starts.
     const long warmup_steps = std::lround(scenario.run.warmup_s / step_s);
-    for (long step = 0; step < warmup_steps; ++step) source.step();
+    for (long step = 0; step < warmup_steps; ++step) {
+      if (stopped()) throw RunInterrupted(0.0, scenario.run.duration_s);
+      source.step();
+    }
     const double begin_s = source.time_s();
     summary["swarm_start_time_s"] = begin_s;
     const long total_steps = std::lround(scenario.run.duration_s / step_s);
@@ -387,8 +455,10 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
       }
     });
     double sumo_s = 0.0;
+    double reached_s = 0.0;  // the swarm's time at the last step handed to it
     try {
       for (long step = 1; step <= total_steps; ++step) {
+        if (stopped()) throw RunInterrupted(reached_s, scenario.run.duration_s);
         if (view_request.swarm && views.take(shown)) {
           const auto drawing = Clock::now();
           live_view->show(shown);
@@ -413,14 +483,21 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
         if (!frame) break;  // the swarm thread failed; its error is rethrown below
         frame->step = step;
         frame->time_s = source.time_s();
+        reached_s = frame->time_s - begin_s;
         frame->users = crowd.users();  // into the frame's own buffers, reusing their capacity
         frame->joined = crowd.joined_last_update() > 0;
         if (users_every > 0 && step % users_every == 0) frame->ids = crowd.ids();
         full.push(std::move(*frame));
       }
+    } catch (const RunInterrupted&) {
+      full.close();
+      swarm_thread.join();
+      throw;
     } catch (...) {
       full.close();
       swarm_thread.join();
+      // A sumo-gui in the terminal's process group got the same Ctrl-C and quit: the stop, not its error.
+      if (stopped()) throw RunInterrupted(reached_s, scenario.run.duration_s);
       throw;
     }
     full.close();

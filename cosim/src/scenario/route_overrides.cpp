@@ -333,17 +333,45 @@ std::string CrowdDocuments::text(std::size_t index) const {
   return text;
 }
 
+void remove_crowd_files(const fs::path& out_dir) {
+  const fs::path folder = out_dir / crowd_folder;
+  std::ifstream manifest(folder / crowd_manifest);
+  if (!manifest) return;
+  std::error_code ec;
+  for (std::string name; std::getline(manifest, name);) {
+    // A name only: a manifest edited to reach out of crowd/ removes nothing there.
+    if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos) continue;
+    fs::remove(folder / name, ec);
+    if (ec) throw CrowdOverrideError("cannot remove the earlier run's " + (folder / name).string() + ": " + ec.message());
+  }
+  manifest.close();
+  fs::remove(folder / crowd_manifest, ec);
+  if (ec) throw CrowdOverrideError("cannot remove " + (folder / crowd_manifest).string() + ": " + ec.message());
+  if (fs::is_empty(folder, ec) && !ec) fs::remove(folder, ec);  // the user's own files keep it otherwise
+}
+
 std::vector<std::string> write_crowd_files(const CrowdDocuments& documents, const fs::path& out_dir) {
+  // An earlier run's files go even when this run changes none: SUMO does not load them, and a reader of
+  // the folder would take them for this run's.
+  remove_crowd_files(out_dir);
   const std::vector<SumoInputFile>& files = documents.files();
   bool any = false;
   for (std::size_t i = 0; i < files.size(); ++i) any = any || documents.changed(i);
   if (!any) return {};
   const fs::path folder = out_dir / crowd_folder;
   std::error_code ec;
-  fs::remove_all(folder, ec);
-  if (ec) throw CrowdOverrideError("cannot remove the old " + folder.string() + ": " + ec.message());
   fs::create_directories(folder, ec);
   if (ec) throw CrowdOverrideError("cannot create " + folder.string() + ": " + ec.message());
+  {
+    // The manifest first: a run that stops while writing leaves no file of its own unlisted.
+    std::string names;
+    for (std::size_t i = 0; i < files.size(); ++i)
+      if (documents.changed(i)) names += fs::path(documents.written_name(i)).filename().string() + "\n";
+    std::ofstream out(folder / crowd_manifest, std::ios::binary | std::ios::trunc);
+    out << names;
+    out.close();
+    if (!out) throw CrowdOverrideError("cannot write " + (folder / crowd_manifest).string());
+  }
   std::map<std::string, std::string> lists;  // option -> comma-separated list
   for (std::size_t i = 0; i < files.size(); ++i) {
     std::string path = files[i].path.string();

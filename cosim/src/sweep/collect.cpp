@@ -2,6 +2,8 @@
 
 #include "cosim/collect.h"
 
+#include "cosim/build_id.h"
+
 #include "cosim/sweep.h"
 #include "cosim/sweep_runner.h"
 #include "sweep/sweep_files.h"
@@ -155,15 +157,34 @@ const std::vector<SweepMetric>& sweep_metrics() {
   return metrics;
 }
 
-CollectOutcome collect_sweep(const std::filesystem::path& sweep_dir) {
+CollectOutcome collect_sweep(const std::filesystem::path& sweep_dir, bool reuse_other_builds) {
   const SweepPlan plan = read_plan(sweep_dir);
   CollectOutcome outcome;
   outcome.planned = plan.runs.size();
+  if (!reuse_other_builds) {
+    const std::vector<std::string> others = other_build_runs(plan, sweep_dir);
+    if (!others.empty()) {
+      json recorded;
+      try {
+        std::ifstream in(run_dir(sweep_dir, others.front()) / "summary.json");
+        recorded = json::parse(in).value("build_id", json());
+      } catch (const json::exception&) {
+        recorded = json();  // read a moment ago; named as missing should it no longer read
+      }
+      throw SweepError(fmt::format(
+          "run {} was written by another build ({}) than this uavcosim ({}){}: its results may not be this model's. "
+          "Rerun the sweep to redo {}, or collect with --reuse-other-builds to keep {} (sweep.csv's runs_other_build "
+          "then counts them)",
+          others.front(), build_id_text(recorded), build_id_text(current_build_id()),
+          others.size() > 1 ? fmt::format(", and so were {} more runs", others.size() - 1) : std::string(),
+          others.size() > 1 ? "them" : "it", others.size() > 1 ? "them" : "it"));
+    }
+  }
 
   // Points in plan order; runs of a point in repetition order, so sums are taken in the same order always.
   struct Point {
     const PlannedRun* first = nullptr;
-    std::size_t planned = 0, complete = 0, failed = 0;
+    std::size_t planned = 0, complete = 0, failed = 0, other_build = 0;
     std::vector<std::vector<double>> values;  // per metric
   };
   std::vector<Point> points;
@@ -172,11 +193,18 @@ CollectOutcome collect_sweep(const std::filesystem::path& sweep_dir) {
   const auto& defs = metric_defs();
   for (const PlannedRun& run : plan.runs) {
     auto [it, inserted] = index.try_emplace(run.point, points.size());
-    if (inserted) points.push_back({&run, 0, 0, 0, std::vector<std::vector<double>>(defs.size())});
+    if (inserted) points.push_back({&run, 0, 0, 0, 0, std::vector<std::vector<double>>(defs.size())});
     Point& p = points[it->second];
     ++p.planned;
     const std::filesystem::path dir = run_dir(sweep_dir, run.id);
-    switch (run_state(sweep_dir, run.id)) {
+    RunState state = run_state(sweep_dir, run.id);
+    // Refused above unless kept; one that appeared since (a task finishing meanwhile) is not collected.
+    if (state == RunState::other_build && !reuse_other_builds) state = RunState::unfinished;
+    switch (state) {
+      case RunState::other_build:
+        ++p.other_build;
+        ++outcome.other_build;
+        [[fallthrough]];
       case RunState::complete: {
         std::ifstream in(dir / "summary.json");
         const json summary = json::parse(in);
@@ -218,7 +246,7 @@ CollectOutcome collect_sweep(const std::filesystem::path& sweep_dir) {
 
   std::string csv = "point";
   for (const std::string& k : plan.axis_keys) csv += fmt::format(",{}", csv_field(k));
-  csv += ",runs_planned,runs_complete,runs_failed";
+  csv += ",runs_planned,runs_complete,runs_failed,runs_other_build";
   for (const MetricDef& d : defs) {
     const std::string& n = d.doc.name;
     csv += fmt::format(",{0}_mean,{0}_sd,{0}_ci95,{0}_n", n);
@@ -227,7 +255,7 @@ CollectOutcome collect_sweep(const std::filesystem::path& sweep_dir) {
   for (const Point& p : points) {
     csv += p.first->point;
     for (const KeyValue& kv : p.first->axis_values) csv += fmt::format(",{}", csv_field(display_value(kv.value)));
-    csv += fmt::format(",{},{},{}", p.planned, p.complete, p.failed);
+    csv += fmt::format(",{},{},{},{}", p.planned, p.complete, p.failed, p.other_build);
     for (const std::vector<double>& values : p.values) {
       const SampleStats s = sample_stats(values);
       if (s.n == 0) {

@@ -28,7 +28,8 @@ std::string id_list(const std::vector<std::string>& ids, std::size_t shown = 5) 
 
 // Prints what collect found; returns 0 when every run is complete.
 int report_collect(const CollectOutcome& c, const std::filesystem::path& dir) {
-  fmt::print("uavcosim: {} of {} runs complete, {} failed, {} unfinished -> {}\n", c.complete, c.planned,
+  fmt::print("uavcosim: {} of {} runs complete{}, {} failed, {} unfinished -> {}\n", c.complete, c.planned,
+             c.other_build > 0 ? fmt::format(" ({} of them of another build, kept)", c.other_build) : std::string(),
              c.failed_ids.size(), c.unfinished_ids.size(), c.sweep_csv.string());
   if (!c.failed_ids.empty())
     fmt::print(stderr, "uavcosim: error: {} runs failed: {} (errors in {}, logs in runs/<id>/run.log)\n",
@@ -49,9 +50,17 @@ int sweep_command(const SweepCommand& command) {
   if (!command.quiet)
     fmt::print(stderr, "uavcosim: sweep {}: {} runs planned in {} ({} new)\n", command.sweep_file.string(),
                plan.runs.size(), dir.string(), added);
+  // Said whatever --quiet: a rerun of runs thought done changes what the sweep costs and what it means.
+  if (const std::size_t others = other_build_runs(plan, dir).size(); others > 0) {
+    if (command.reuse_other_builds)
+      fmt::print(stderr, "uavcosim: {} runs of another build are kept (--reuse-other-builds): sweep.csv's "
+                         "runs_other_build counts them\n", others);
+    else
+      fmt::print(stderr, "uavcosim: {} runs of another build will be rerun (--reuse-other-builds keeps them)\n", others);
+  }
 
   if (command.emit == "jobs") {
-    const std::vector<std::string> jobs = job_commands(plan, dir, binary);
+    const std::vector<std::string> jobs = job_commands(plan, dir, binary, command.reuse_other_builds);
     for (const std::string& j : jobs) fmt::print("{}\n", j);
     fmt::print(stderr,
                "uavcosim: {} unfinished runs, one command per line. Save them and run them with GNU parallel, e.g.\n"
@@ -61,7 +70,7 @@ int sweep_command(const SweepCommand& command) {
     return 0;
   }
   if (command.emit == "slurm") {
-    const auto [script, tasks] = write_slurm_script(plan, dir, binary, command.jobs);
+    const auto [script, tasks] = write_slurm_script(plan, dir, binary, command.jobs, command.reuse_other_builds);
     if (tasks == 0) {
       fmt::print(stderr, "uavcosim: every run is complete, no Slurm script needed: uavcosim collect {}\n", dir.string());
       return 0;
@@ -76,25 +85,29 @@ int sweep_command(const SweepCommand& command) {
   SweepOptions options;
   options.jobs = command.jobs;
   options.progress = !command.quiet && isatty(STDERR_FILENO);
+  options.reuse_other_builds = command.reuse_other_builds;
   const SweepOutcome outcome = execute_sweep(plan, dir, binary, options);
   if (outcome.interrupted) {
     fmt::print(stderr, "uavcosim: sweep interrupted: rerun the same command to resume (complete runs are kept)\n");
     return 130;
   }
-  const CollectOutcome collected = collect_sweep(dir);
+  const CollectOutcome collected = collect_sweep(dir, command.reuse_other_builds);
   if (!command.quiet)
     fmt::print(stderr, "uavcosim: {} runs already complete, {} run now\n", outcome.skipped, outcome.ran);
   return report_collect(collected, dir);
 }
 
-int collect_command(const std::filesystem::path& sweep_dir) {
+int collect_command(const std::filesystem::path& sweep_dir, bool reuse_other_builds) {
   const std::filesystem::path dir = absolute_dir(sweep_dir);
-  return report_collect(collect_sweep(dir), dir);
+  return report_collect(collect_sweep(dir, reuse_other_builds), dir);
 }
 
-int task_command(const std::filesystem::path& sweep_dir, const std::string& run_id) {
+int task_command(const std::filesystem::path& sweep_dir, const std::string& run_id, bool reuse_other_builds) {
   const std::filesystem::path dir = absolute_dir(sweep_dir);
-  const int code = run_planned(read_plan(dir), dir, run_id, self_executable());
+  const SweepPlan plan = read_plan(dir);
+  if (run_state(dir, run_id) == RunState::other_build && !reuse_other_builds)
+    fmt::print(stderr, "uavcosim: run {} is of another build: rerunning it (--reuse-other-builds keeps it)\n", run_id);
+  const int code = run_planned(plan, dir, run_id, self_executable(), reuse_other_builds);
   if (code != 0)
     fmt::print(stderr, "uavcosim: error: run {} failed (exit {}): see {}\n", run_id, code,
                (run_dir(dir, run_id) / "failed.json").string());

@@ -3,6 +3,8 @@
 
 #include "cosim/sweep_runner.h"
 
+#include "cosim/build_id.h"
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -124,7 +126,9 @@ Child start_run(const SweepPlan& plan, const std::filesystem::path& sweep_dir, c
 int finish_run(const std::filesystem::path& sweep_dir, const std::string& run_id, int status) {
   const std::filesystem::path dir = run_dir(sweep_dir, run_id);
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  if (code == 0 && run_state(sweep_dir, run_id) == RunState::complete) return 0;
+  // Completion is what is checked here: a child of a binary rebuilt meanwhile still completed its run.
+  const RunState state = run_state(sweep_dir, run_id);
+  if (code == 0 && (state == RunState::complete || state == RunState::other_build)) return 0;
   json failed = {{"id", run_id},
                  {"exit_code", WIFEXITED(status) ? json(WEXITSTATUS(status)) : json(nullptr)},
                  {"signal", WIFSIGNALED(status) ? json(WTERMSIG(status)) : json(nullptr)},
@@ -154,7 +158,8 @@ RunState run_state(const std::filesystem::path& sweep_dir, const std::string& ru
   if (in) {
     try {
       const json summary = json::parse(in);
-      if (summary.value("status", "") == "complete") return RunState::complete;
+      if (summary.is_object() && summary.value("status", "") == "complete")
+        return is_current_build(summary.value("build_id", json())) ? RunState::complete : RunState::other_build;
     } catch (const json::exception&) {
       // A summary that does not read is no proof of completion.
     }
@@ -163,10 +168,21 @@ RunState run_state(const std::filesystem::path& sweep_dir, const std::string& ru
   return std::filesystem::exists(dir / "failed.json", ec) ? RunState::failed : RunState::unfinished;
 }
 
+bool is_done(RunState state, bool reuse_other_builds) {
+  return state == RunState::complete || (reuse_other_builds && state == RunState::other_build);
+}
+
+std::vector<std::string> other_build_runs(const SweepPlan& plan, const std::filesystem::path& sweep_dir) {
+  std::vector<std::string> ids;
+  for (const PlannedRun& r : plan.runs)
+    if (run_state(sweep_dir, r.id) == RunState::other_build) ids.push_back(r.id);
+  return ids;
+}
+
 int run_planned(const SweepPlan& plan, const std::filesystem::path& sweep_dir, const std::string& run_id,
-                const std::filesystem::path& binary) {
+                const std::filesystem::path& binary, bool reuse_other_builds) {
   const PlannedRun& run = find_run(plan, run_id);
-  if (run_state(sweep_dir, run_id) == RunState::complete) return 0;
+  if (is_done(run_state(sweep_dir, run_id), reuse_other_builds)) return 0;
   const Child child = start_run(plan, sweep_dir, run, binary);
   int status = 0;
   while (waitpid(child.pid, &status, 0) < 0)
@@ -207,7 +223,7 @@ SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& s
   outcome.planned = plan.runs.size();
   std::vector<const PlannedRun*> pending;
   for (const PlannedRun& r : plan.runs) {
-    if (run_state(sweep_dir, r.id) == RunState::complete) {
+    if (is_done(run_state(sweep_dir, r.id), options.reuse_other_builds)) {
       ++outcome.skipped;
     } else {
       pending.push_back(&r);
@@ -273,20 +289,21 @@ SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& s
 }
 
 std::vector<std::string> job_commands(const SweepPlan& plan, const std::filesystem::path& sweep_dir,
-                                      const std::filesystem::path& binary) {
+                                      const std::filesystem::path& binary, bool reuse_other_builds) {
   std::vector<std::string> commands;
   for (const PlannedRun& r : plan.runs)
-    if (run_state(sweep_dir, r.id) != RunState::complete)
+    if (!is_done(run_state(sweep_dir, r.id), reuse_other_builds))
       commands.push_back(shell_quote(binary.string()) + " task " + shell_quote(sweep_dir.string()) + " " + r.id);
   return commands;
 }
 
 std::pair<std::filesystem::path, std::size_t> write_slurm_script(const SweepPlan& plan,
                                                                  const std::filesystem::path& sweep_dir,
-                                                                 const std::filesystem::path& binary, int jobs) {
+                                                                 const std::filesystem::path& binary, int jobs,
+                                                                 bool reuse_other_builds) {
   std::vector<std::string> ids;
   for (const PlannedRun& r : plan.runs)
-    if (run_state(sweep_dir, r.id) != RunState::complete) ids.push_back(r.id);
+    if (!is_done(run_state(sweep_dir, r.id), reuse_other_builds)) ids.push_back(r.id);
   const std::filesystem::path script = sweep_dir / "slurm.sh";
   if (ids.empty()) return {script, 0};
   // #SBATCH lines are not shell: Slurm splits them at white space.
