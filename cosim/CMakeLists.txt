@@ -67,3 +67,29 @@ set_property(GLOBAL PROPERTY UAVCOSIM_CONTROLLER_LIBRARIES ${controller_librarie
 
 add_executable(uavcosim ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 target_link_libraries(uavcosim PRIVATE cosim ${controller_libraries} CLI11::CLI11 fmt::fmt uavcosim_warnings)
+# `uavcosim --version` names the commit this build was configured at: `git rev-parse` at configure time, not a
+# generated header (no build step of its own); empty outside a git checkout. Configuring again when HEAD or its
+# branch moves keeps it current; only main.cpp is recompiled.
+set(uavcosim_git_commit "")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE uavcosim_git_commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_result)
+  if(NOT git_result EQUAL 0)
+    set(uavcosim_git_commit "")
+  endif()
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --absolute-git-dir WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE git_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} symbolic-ref -q HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE git_branch_ref OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-common-dir WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE git_common_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  get_filename_component(git_common_dir "${git_common_dir}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+  foreach(file "${git_dir}/HEAD" "${git_common_dir}/${git_branch_ref}" "${git_common_dir}/packed-refs")
+    if(git_dir AND EXISTS "${file}" AND NOT IS_DIRECTORY "${file}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
+    endif()
+  endforeach()
+endif()
+target_compile_definitions(uavcosim PRIVATE UAVCOSIM_VERSION="${PROJECT_VERSION}"
+                                            UAVCOSIM_GIT_COMMIT="${uavcosim_git_commit}")

@@ -1,22 +1,24 @@
 #!/usr/bin/env python3
-"""uavcosim plot DIR: figures of a run's or a sweep's recorded outputs, into DIR/figures/.
+"""uavcosim plot DIR: figures of a run's or a sweep's recorded outputs, into DIR/figures/ (or --out).
 
 `uavcosim plot` runs this script (docs/figures.md); it also runs alone, with the same options:
     python3 cosim/plot/uavcosim_plot.py out/parade [--animate] [--times 0,150,300]
     python3 cosim/plot/uavcosim_plot.py out/fig5 [--x uav.count] [--by control.reading] [--window whole]
+    python3 cosim/plot/uavcosim_plot.py /read-only/run --out figures/run
 
 A run's folder gets timeline.png/svg and map.png/svg (and map.mp4, or map.gif without ffmpeg, with
 --animate); a sweep's folder gets sweep.png/svg (one per combination of further axes). Only the
 recorded files are read; nothing is run again.
 
-Exit status: 0 written, 1 the folder or an option cannot be plotted (one line on stderr), 3 matplotlib
-or numpy cannot be imported.
+Exit status: 0 written, 1 the folder or an option cannot be plotted, or the figures' folder cannot be
+written (one line on stderr), 2 a bad command line, 3 matplotlib or numpy cannot be imported.
 """
 
 import argparse
 import importlib
 import os
 import sys
+import tempfile
 import time
 
 EXIT_ERROR = 1
@@ -46,6 +48,26 @@ def import_plotting_or_exit():
     sys.exit(EXIT_MISSING_DEPENDENCY)
 
 
+def check_writable(figures_dir, given):
+    """Creates figures_dir and writes a probe file in it, or raises PlotError naming the folder.
+
+    Checked before anything is drawn: a read-only run folder would otherwise end in a traceback from
+    deep inside matplotlib. As root, permission bits do not stop a write, so only a real write tells.
+    """
+    try:
+        os.makedirs(figures_dir, exist_ok=True)
+        with tempfile.NamedTemporaryFile(dir=figures_dir, prefix=".write-test-"):
+            pass
+    except OSError as e:
+        hint = "" if given else " (give another folder with --out DIR)"
+        raise outputs_error(f"cannot write the figures to {figures_dir}: {e.strerror or e}{hint}") from None
+
+
+def outputs_error(message):
+    from uavplot import outputs  # noqa: PLC0415  (imported after the dependency check)
+    return outputs.PlotError(message)
+
+
 def parse_times(text):
     try:
         return [float(t) for t in text.split(",") if t.strip()]
@@ -64,6 +86,8 @@ def parse_args(argv):
                         "axis; 'none' for one line per class)")
     parser.add_argument("--window", choices=("converged", "whole"), help="sweep: the converged window's "
                         "columns (default) or the whole run's")
+    parser.add_argument("--out", dest="out_dir", help="the folder for the figures (created; default DIR/figures): "
+                        "for a run or sweep folder you cannot write to")
     return parser.parse_args(argv)
 
 
@@ -83,8 +107,8 @@ def main(argv):
             raise outputs.PlotError(f"{folder} is a sweep: --times and --animate apply to a run's folder "
                                     f"(plot one of its runs: uavcosim plot {os.path.join(folder, 'runs', '<id>')})")
         style.configure()
-        figures_dir = os.path.join(folder, "figures")
-        os.makedirs(figures_dir, exist_ok=True)
+        figures_dir = os.path.normpath(args.out_dir) if args.out_dir else os.path.join(folder, "figures")
+        check_writable(figures_dir, given=bool(args.out_dir))
         written = []
         if kind == "run":
             from uavplot import map_figure, timeline_figure  # noqa: PLC0415
@@ -113,6 +137,10 @@ def main(argv):
                 print(f"uavcosim plot: {note}")
     except outputs.PlotError as e:
         print(f"uavcosim plot: error: {e}", file=sys.stderr)
+        return EXIT_ERROR
+    except OSError as e:
+        # A file that cannot be read or written midway (a full disk): one line, not a traceback.
+        print(f"uavcosim plot: error: {e.filename or folder}: {e.strerror or e}", file=sys.stderr)
         return EXIT_ERROR
     for path in written:
         print(f"uavcosim plot: wrote {path}")

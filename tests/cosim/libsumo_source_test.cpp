@@ -399,13 +399,22 @@ TEST(LibsumoSource, PrintsNothingOnStdoutWhenSumoRunsFine) {
   EXPECT_EQ(testing::internal::GetCapturedStdout(), "");
 }
 
-TEST(LibsumoSource, SumosWarningsDuringLoadStillReachStderr) {
-  // SUMO 1.15 warns that walk.sumocfg's ignore-accidents is deprecated (it is kept: see the facts note).
+TEST(LibsumoSource, TheKnownHarmlessIgnoreAccidentsWarningBecomesANoteAndOtherWarningsStillReachStderr) {
+  // SUMO 1.15 warns that walk.sumocfg's ignore-accidents is deprecated (it is kept: see the facts note, and
+  // docs/crowds.md): that one warning is held back and its note handed to the caller, once.
+  (void)cosim::take_sumo_notes();
+  // Another warning SUMO gives during load (an action step that is no multiple of the step): still seen.
+  cosim::SumoLaunch launch = walk_launch();
+  launch.extra_args = {"--default.action-step-length", "0.15"};
   testing::internal::CaptureStderr();
-  { auto source = cosim::open_libsumo(walk_launch()); }
+  { auto source = cosim::open_libsumo(launch); }
   const std::string printed = testing::internal::GetCapturedStderr();
-  EXPECT_NE(printed.find("Warning:"), std::string::npos) << printed;
-  EXPECT_NE(printed.find("ignore-accidents"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("Warning: The parameter action-step-length must be"), std::string::npos) << printed;
+  EXPECT_EQ(printed.find("ignore-accidents"), std::string::npos) << printed;
+  const std::vector<std::string> notes = cosim::take_sumo_notes();
+  ASSERT_EQ(notes.size(), 1U);
+  EXPECT_NE(notes[0].find("harmless here (docs/crowds.md)"), std::string::npos) << notes[0];
+  EXPECT_TRUE(cosim::take_sumo_notes().empty());
 }
 
 TEST(LibsumoSource, LoadErrorsTravelInTheExceptionAndAreNotPrintedTwice) {

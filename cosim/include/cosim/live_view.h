@@ -40,6 +40,9 @@ struct GuiOptions {
   /// Saved at the end, framed on the swarm and the crowd; empty: none. The format follows the extension
   /// (sumo-gui's: .png, .jpg, .gif, .bmp, …). Written under a `.partial` name and renamed when complete.
   std::filesystem::path screenshot;
+  /// The run's output folder, which the run creates: a screenshot may go into it (or any existing folder)
+  /// although it does not exist yet when the options are checked (`--screenshot out/live/view.png --out out/live`).
+  std::filesystem::path out_dir;
   double delay_ms = 0.0;  ///< sumo-gui's `--delay`: wall milliseconds per simulated second, >= 0 (1000: real time).
   bool links = false;     ///< Draw a line from each served premium user to its UAV.
   /// The program started (found on PATH); the environment variable UAVCOSIM_SUMO_GUI overrides it

@@ -78,6 +78,15 @@ class PersonSource {
   [[nodiscard]] virtual LiveView* live_view() { return nullptr; }
 };
 
+/// libsumo's version, e.g. "SUMO v1_15_0+0000-…" or "SUMO 1.15.0"; no simulation needs to be open.
+[[nodiscard]] std::string libsumo_version();
+
+/// One line each on the SUMO warnings that loading libsumo printed and that are known to be harmless here
+/// (SUMO 1.15's "ignore-accidents is deprecated"): such a warning is not passed on to stderr, and its note
+/// is returned once by the next call, for the command line to print (or not, with --quiet). Every other
+/// SUMO message reaches stderr as SUMO wrote it.
+[[nodiscard]] std::vector<std::string> take_sumo_notes();
+
 /// Loads `launch.config` in this process's libsumo. Throws SumoError (with SUMO's message) when SUMO
 /// refuses the configuration, and std::logic_error when a libsumo simulation is already open here.
 /// The simulation closes when the returned object is destroyed.
@@ -95,8 +104,8 @@ std::unique_ptr<PersonSource> open_libsumo(const SumoLaunch& launch);
 /// closed makes the next call throw SumoError saying so. sumo-gui quits when the object is destroyed.
 std::unique_ptr<PersonSource> open_sumo_gui(const SumoLaunch& launch, const GuiOptions& gui);
 
-/// What open_sumo_gui checks before it starts anything: `gui`'s values (a screenshot needs an existing
-/// folder and an image extension) and the X display. Throws as open_sumo_gui does.
+/// What open_sumo_gui checks before it starts anything: `gui`'s values (a screenshot needs an image
+/// extension and an existing folder or `gui.out_dir`, which the run creates) and the X display. Throws as open_sumo_gui does.
 void check_sumo_gui(const GuiOptions& gui);
 
 }  // namespace cosim

@@ -1,6 +1,6 @@
 #pragma once
 /// @file plot_command.h
-/// `uavcosim plot DIR`: figures of a run's or a sweep's recorded outputs into DIR/figures/
+/// `uavcosim plot DIR`: figures of a run's or a sweep's recorded outputs into DIR/figures/ (or --out)
 /// (docs/figures.md). The figures are drawn by a Python script (cosim/plot/uavcosim_plot.py, matplotlib
 /// and SUMO's sumolib); this side finds the interpreter and the script, runs it, and passes on its exit
 /// status. main.cpp only parses the command line and calls plot_command.
@@ -19,6 +19,7 @@ struct PlotCommand {
   std::string x_key;               ///< Sweep: the axis along x; "" = the first numeric axis.
   std::string by_key;              ///< Sweep: one line per value of this axis; "" = the next axis, "none" = none.
   std::string window;              ///< Sweep: "converged" (default when "") or "whole".
+  std::filesystem::path out_dir;   ///< Where the figures go; empty = DIR/figures.
 };
 
 /// Exit status of `uavcosim plot` when python3, matplotlib or the script cannot be found.

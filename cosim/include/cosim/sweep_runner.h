@@ -36,7 +36,11 @@ int run_planned(const SweepPlan& plan, const std::filesystem::path& sweep_dir, c
 
 struct SweepOptions {
   int jobs = 0;          ///< Runs at a time [-], >= 0; 0 = one per core.
-  bool progress = false; ///< A progress line with ETA on stderr.
+  bool progress = false; ///< Progress on stderr: how many runs are already complete, then done/failed/running/ETA.
+  /// stderr is a terminal: one line rewritten in place; else (a file, a pipe) one full line every
+  /// `report_interval_s`, so a log shows progress without a line per step.
+  bool terminal = true;
+  double report_interval_s = 5.0;  ///< [s], > 0; for `terminal = false`.
 };
 
 struct SweepOutcome {

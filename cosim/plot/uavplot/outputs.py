@@ -33,6 +33,9 @@ def _read_json(path, what):
 
 def classify(folder):
     """'run' or 'sweep', or PlotError saying why the folder is neither."""
+    if os.path.exists(folder) and not os.path.isdir(folder):
+        raise PlotError(f"{folder} is a file, not a run's or a sweep's folder (give the folder that holds "
+                        "summary.json, or plan.json and sweep.csv)")
     if not os.path.isdir(folder):
         raise PlotError(f"{folder}: no such folder")
     if os.path.isfile(os.path.join(folder, "plan.json")):

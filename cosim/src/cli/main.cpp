@@ -12,9 +12,11 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <string_view>
 #include <unistd.h>
 
 namespace {
@@ -111,11 +113,64 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_{};
 };
 
+// The exit statuses of every subcommand (also in README.md, "Exit status").
+constexpr int kExitError = 1;
+constexpr int kExitUsage = 2;
+constexpr const char* kExitCodes =
+    "Exit status: 0 success; 1 error (one message on stderr; sweep, collect: some runs failed or are unfinished);\n"
+    "2 usage (a bad command line); 3 plot: python3, matplotlib or the plotting script is missing;\n"
+    "130 interrupted (Ctrl-C, SIGTERM; a sweep resumes when rerun); 128+N: task or plot whose child was killed by signal N.\n";
+
+// What --version prints: ours, the commit this binary was configured at (cosim/CMakeLists.txt), libsumo's.
+std::string version_text() {
+  std::string commit = UAVCOSIM_GIT_COMMIT;
+  return fmt::format("uavcosim {}{}\n{}", UAVCOSIM_VERSION, commit.empty() ? "" : " (commit " + commit + ")",
+                     cosim::libsumo_version());
+}
+
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The first argument that is not an option names the subcommand (the program itself has only --help and
+// --version). When it names none, says so with the closest one, as git does, and returns false: CLI11 would
+// only say "The following argument was not expected".
+bool subcommand_known(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.starts_with('-')) continue;
+    std::string closest;
+    std::size_t best = std::string::npos;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      if (sub->get_name() == arg) return true;
+      const std::size_t d = edit_distance(arg, sub->get_name());
+      if (d < best) best = d, closest = sub->get_name();
+    }
+    fmt::print(stderr, "uavcosim: '{}' is not a command{}\nRun with --help for the commands.\n", arg,
+               best <= std::max<std::size_t>(2, arg.size() / 2) ? "; did you mean '" + closest + "'?" : std::string());
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"uavcosim: UAV small cells serving a SUMO crowd (Wang & Farooq's QoS-driven swarm)"};
   app.require_subcommand(1);
+  const std::string version = version_text();
 
   std::string scenario_path, out_dir, mode;
   std::vector<std::string> overrides;
@@ -124,7 +179,8 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Co-simulate a scenario and write its outputs");
   run->add_option("scenario", scenario_path, "Scenario file (TOML)")->required();
   run->add_option("--out", out_dir, "Output folder (created; earlier outputs in it are replaced)")->required();
-  run->add_option("--set", overrides, "Override a scenario key: section.key=value (repeatable)");
+  // One value per --set (repeat it for more): a --set taking every value would swallow the scenario after it.
+  run->add_option("--set", overrides, "Override a scenario key: section.key=value (repeatable)")->allow_extra_args(false);
   run->add_option("--mode", mode, "Shorthand for --set control.mode=MODE (" + uav::known_controller_names() + ")");
   run->add_flag("--quiet", quiet, "No progress line and no summary table");
   bool gui = false;
@@ -138,7 +194,7 @@ int main(int argc, char** argv) {
 
   CLI::App* budget = app.add_subcommand("linkbudget", "Best rate and per-class reach of a scenario's targets");
   budget->add_option("scenario", scenario_path, "Scenario file (TOML)")->required();
-  budget->add_option("--set", overrides, "Override a scenario key: section.key=value (repeatable)");
+  budget->add_option("--set", overrides, "Override a scenario key: section.key=value (repeatable)")->allow_extra_args(false);
 
   CLI::App* keys = app.add_subcommand("keys", "Print every scenario key with unit and default (Markdown)");
 
@@ -165,13 +221,26 @@ int main(int argc, char** argv) {
   plot->add_option("dir", plot_args.dir, "A run's folder or a sweep's folder")->required();
   plot->add_flag("--animate", plot_args.animate, "Run: also the map over time (map.mp4, or map.gif without ffmpeg)");
   plot->add_option("--times", plot_args.times_s, "Run: the map's panels [s], e.g. 0,150,300 (default first, middle, last)")
-      ->delimiter(',');
+      ->delimiter(',')->allow_extra_args(false);
   plot->add_option("--x", plot_args.x_key, "Sweep: the axis along x (default the first numeric axis)");
   plot->add_option("--by", plot_args.by_key, "Sweep: one line per value of this axis (default the next axis; none)");
   plot->add_option("--window", plot_args.window, "Sweep: converged (default) or whole-run columns")
       ->check(CLI::IsMember({"converged", "whole"}));
 
-  CLI11_PARSE(app, argc, argv);
+  plot->add_option("--out", plot_args.out_dir, "Folder for the figures (default DIR/figures; for a read-only DIR)");
+
+  for (CLI::App* a : std::vector<CLI::App*>{&app, run, budget, keys, sweep, collect, task, plot}) {
+    a->set_version_flag("--version", version, "Print the version of uavcosim, its commit and SUMO's, and exit");
+    a->footer(kExitCodes);
+  }
+
+  if (!subcommand_known(app, argc, argv)) return kExitUsage;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11's own codes (105, 106, …) say nothing a script can rely on: any bad command line is 2.
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
 
   try {
     if (*keys) {
@@ -206,7 +275,10 @@ int main(int argc, char** argv) {
     }
     const json report = cosim::link_budget_report(scenario);
     warn_infeasible(report);
+    gui_options.out_dir = out_dir;
     auto source = cosim::open_person_source(scenario, out_dir, gui ? std::optional(gui_options) : std::nullopt);
+    for (const std::string& note : cosim::take_sumo_notes())
+      if (!quiet) fmt::print(stderr, "uavcosim: note: {}\n", note);
     cosim::ProgressCallback progress;
     if (!quiet && isatty(STDERR_FILENO)) progress = ProgressLine{};
     const json summary = cosim::run_cosimulation(scenario, *source, out_dir, progress);
@@ -214,6 +286,6 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "uavcosim: error: {}\n", e.what());
-    return 1;
+    return kExitError;
   }
 }

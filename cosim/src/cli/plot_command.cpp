@@ -44,6 +44,10 @@ std::vector<std::string> plot_arguments(const PlotCommand& command) {
     args.emplace_back(option);
     args.push_back(*value);
   }
+  if (!command.out_dir.empty()) {
+    args.emplace_back("--out");
+    args.push_back(command.out_dir.string());
+  }
   return args;
 }
 

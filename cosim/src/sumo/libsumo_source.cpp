@@ -29,6 +29,7 @@ namespace sumo_api = ::libsumo;
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cmath>
@@ -47,8 +48,45 @@ std::string without_error_lines(std::string_view text);
 /// True while a LibsumoSource exists in this process (libsumo's simulation is a process-wide singleton).
 std::atomic<bool> g_libsumo_open{false};
 
+/// SUMO's warnings that are known to be harmless here, each with the note that replaces it. SUMO 1.15
+/// deprecates ignore-accidents, yet it is still what skips the O(n²) person collision check (27× faster
+/// at 5,000 walkers, docs/crowds.md), and its advice, collision.action none, runs the check anyway.
+struct KnownWarning {
+  std::string_view text;  ///< A part of SUMO's warning line.
+  std::string_view note;  ///< Our one line instead.
+};
+constexpr KnownWarning kKnownWarnings[] = {
+    {"The option 'ignore-accidents' is deprecated",
+     "SUMO's --ignore-accidents is deprecated in 1.15 but still skips the O(n²) collision check; harmless here "
+     "(docs/crowds.md)"},
+};
+
+/// The notes of the known warnings filtered since the last take_sumo_notes() (each once).
+std::vector<std::string> g_sumo_notes;
+
+/// `text` less SUMO's "Warning: " lines that kKnownWarnings lists, whose notes go to g_sumo_notes.
+std::string without_known_warnings(std::string_view text) {
+  std::string kept;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    const std::string_view line = text.substr(0, end == std::string_view::npos ? text.size() : end + 1);
+    text.remove_prefix(line.size());
+    const KnownWarning* known = nullptr;
+    if (line.starts_with("Warning: "))
+      for (const KnownWarning& k : kKnownWarnings)
+        if (line.find(k.text) != std::string_view::npos) known = &k;
+    if (known == nullptr) {
+      kept += line;
+    } else if (std::find(g_sumo_notes.begin(), g_sumo_notes.end(), known->note) == g_sumo_notes.end()) {
+      g_sumo_notes.emplace_back(known->note);
+    }
+  }
+  return kept;
+}
+
 /// Redirects this process's stderr (fd 2) into an anonymous temporary file until `finish()`, which restores
-/// fd 2, writes the captured text to it (so no warning SUMO gave is lost) and returns the text. When the
+/// fd 2, writes the captured text to it (so no warning SUMO gave is lost, but for the known-harmless ones of
+/// kKnownWarnings, whose notes take_sumo_notes() hands to the caller) and returns the text. When the
 /// load failed, its "Error:" lines are left out of the replay: they travel in the SumoError instead, so a
 /// user reads each error once.
 /// Why fd-level and not `--error-log`: SUMO's option-parsing errors are printed before the error log is
@@ -87,7 +125,7 @@ class StderrCapture {
     while ((got = std::fread(buffer, 1, sizeof buffer, file_)) > 0) text.append(buffer, got);
     std::fclose(file_);
     file_ = nullptr;
-    const std::string replay = keep_errors_for_the_exception ? without_error_lines(text) : text;
+    const std::string replay = without_known_warnings(keep_errors_for_the_exception ? without_error_lines(text) : text);
     if (!replay.empty()) {
       std::fwrite(replay.data(), 1, replay.size(), stderr);
       std::fflush(stderr);
@@ -194,6 +232,10 @@ class LibsumoSource final : public SumoCoupling {
 };
 
 }  // namespace
+
+std::string libsumo_version() { return libsumo::Simulation::getVersion().second; }
+
+std::vector<std::string> take_sumo_notes() { return std::exchange(g_sumo_notes, {}); }
 
 std::unique_ptr<PersonSource> open_libsumo(const SumoLaunch& launch) {
   detail::check_launch(launch);

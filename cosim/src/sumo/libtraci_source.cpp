@@ -498,11 +498,17 @@ void check_sumo_gui(const GuiOptions& gui) {
     if (gui.screenshot.filename().empty() || !gui.screenshot.has_extension())
       throw std::invalid_argument(
           fmt::format("--screenshot {}: give a file name with an image extension (.png)", gui.screenshot.string()));
-    const fs::path folder = fs::absolute(gui.screenshot).parent_path();
+    // Compared without a trailing separator: `--out out/live/` names the folder of out/live/view.png.
+    auto normal = [](const fs::path& p) {
+      fs::path n = fs::absolute(p).lexically_normal();
+      return n.has_filename() ? n : n.parent_path();
+    };
+    const fs::path folder = normal(fs::absolute(gui.screenshot).parent_path());
+    const bool out_folder = !gui.out_dir.empty() && folder == normal(gui.out_dir);
     std::error_code ec;
-    if (!fs::is_directory(folder, ec))
-      throw std::invalid_argument(
-          fmt::format("--screenshot {}: the folder {} does not exist", gui.screenshot.string(), folder.string()));
+    if (!out_folder && !fs::is_directory(folder, ec))
+      throw std::invalid_argument(fmt::format("--screenshot {}: the folder {} does not exist (give the --out folder "
+                                              "or an existing one)", gui.screenshot.string(), folder.string()));
   }
   require_display();
 }

@@ -8,7 +8,11 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
+#include <fstream>
 #include <set>
+#include <string_view>
 #include <unistd.h>
 
 namespace cosim {
@@ -18,21 +22,43 @@ std::filesystem::path absolute_dir(const std::filesystem::path& dir) {
   return std::filesystem::absolute(dir).lexically_normal();
 }
 
+constexpr std::size_t kShownIds = 5;  // failed or unfinished runs named in a message
+
 // "a, b, c and 4 more"
-std::string id_list(const std::vector<std::string>& ids, std::size_t shown = 5) {
+std::string id_list(const std::vector<std::string>& ids, std::size_t shown = kShownIds) {
   std::string out;
   for (std::size_t i = 0; i < ids.size() && i < shown; ++i) out += (i > 0 ? ", " : "") + ids[i];
   if (ids.size() > shown) out += fmt::format(" and {} more", ids.size() - shown);
   return out;
 }
 
+// The first line of the error a run's failed.json records, shortened to fit a terminal's line.
+std::string first_error_line(const std::filesystem::path& failed_json) {
+  std::ifstream in(failed_json);
+  std::string error;
+  try {
+    error = nlohmann::json::parse(in).value("error", "");
+  } catch (const nlohmann::json::exception&) {
+    return "(" + failed_json.string() + " does not read)";
+  }
+  error = error.substr(0, error.find('\n'));
+  if (error.starts_with("uavcosim: error: ")) error.erase(0, std::string_view("uavcosim: error: ").size());
+  constexpr std::size_t kWidth = 160;
+  if (error.size() > kWidth) error = error.substr(0, kWidth) + "…";
+  return error.empty() ? "(no error recorded)" : error;
+}
+
 // Prints what collect found; returns 0 when every run is complete.
 int report_collect(const CollectOutcome& c, const std::filesystem::path& dir) {
   fmt::print("uavcosim: {} of {} runs complete, {} failed, {} unfinished -> {}\n", c.complete, c.planned,
              c.failed_ids.size(), c.unfinished_ids.size(), c.sweep_csv.string());
-  if (!c.failed_ids.empty())
+  if (!c.failed_ids.empty()) {
     fmt::print(stderr, "uavcosim: error: {} runs failed: {} (errors in {}, logs in runs/<id>/run.log)\n",
                c.failed_ids.size(), id_list(c.failed_ids), (dir / "failed.csv").string());
+    // What went wrong, beside the ids shown: the first line of each one's recorded error.
+    for (std::size_t i = 0; i < c.failed_ids.size() && i < kShownIds; ++i)
+      fmt::print(stderr, "  {}: {}\n", c.failed_ids[i], first_error_line(run_dir(dir, c.failed_ids[i]) / "failed.json"));
+  }
   if (!c.unfinished_ids.empty())
     fmt::print(stderr, "uavcosim: {} runs are not finished ({}): rerun the sweep to finish them\n",
                c.unfinished_ids.size(), id_list(c.unfinished_ids));
@@ -75,7 +101,8 @@ int sweep_command(const SweepCommand& command) {
 
   SweepOptions options;
   options.jobs = command.jobs;
-  options.progress = !command.quiet && isatty(STDERR_FILENO);
+  options.progress = !command.quiet;
+  options.terminal = isatty(STDERR_FILENO) != 0;
   const SweepOutcome outcome = execute_sweep(plan, dir, binary, options);
   if (outcome.interrupted) {
     fmt::print(stderr, "uavcosim: sweep interrupted: rerun the same command to resume (complete runs are kept)\n");

@@ -219,18 +219,24 @@ SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& s
   std::map<pid_t, std::string> running;
   std::size_t next = 0, done = 0;
   const auto start = Clock::now();
+  if (options.progress)
+    fmt::print(stderr, "uavcosim: {} runs already complete, {} to run\n", outcome.skipped, total);
   auto last_print = Clock::time_point{};
+  // On a terminal, one line rewritten twice a second; in a file or a pipe, where "\r" piles up, a full line
+  // every report_interval_s (and at the end), which is what someone tailing a log wants.
+  const auto interval = options.terminal ? std::chrono::duration<double>(0.5)
+                                         : std::chrono::duration<double>(std::max(0.1, options.report_interval_s));
   auto print_progress = [&](bool force) {
     if (!options.progress) return;
     const auto now = Clock::now();
-    if (!force && now - last_print < std::chrono::milliseconds(500)) return;
+    if (!force && now - last_print < interval) return;
     last_print = now;
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const std::string eta =
         done > 0 ? clock_text(elapsed * static_cast<double>(total - done) / static_cast<double>(done)) : std::string("?");
-    fmt::print(stderr, "\r  sweep: {}/{} runs done ({} already complete), {} running, {} failed | {} elapsed, ETA {}   ",
-               outcome.skipped + done, outcome.planned, outcome.skipped, running.size(), outcome.failed_ids.size(),
-               clock_text(elapsed), eta);
+    fmt::print(stderr, "{}  sweep: {}/{} runs done ({} already complete), {} running, {} failed | {} elapsed, ETA {}{}",
+               options.terminal ? "\r" : "", outcome.skipped + done, outcome.planned, outcome.skipped, running.size(),
+               outcome.failed_ids.size(), clock_text(elapsed), eta, options.terminal ? "   " : "\n");
     std::fflush(stderr);
   };
   bool forwarded = false;
@@ -259,7 +265,7 @@ SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& s
       if (outcome.interrupted) continue;  // cut short by the signal: unfinished, redone on resume
       ++done;
       if (finish_run(sweep_dir, id, status) != 0) outcome.failed_ids.push_back(id);
-      print_progress(true);
+      print_progress(options.terminal);
       continue;
     }
     if (pid < 0 && errno != EINTR && errno != ECHILD) throw SweepError(std::string("waitpid: ") + std::strerror(errno));
@@ -267,7 +273,7 @@ SweepOutcome execute_sweep(const SweepPlan& plan, const std::filesystem::path& s
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   print_progress(true);
-  if (options.progress) fmt::print(stderr, "\n");
+  if (options.progress && options.terminal) fmt::print(stderr, "\n");
   std::sort(outcome.failed_ids.begin(), outcome.failed_ids.end());
   return outcome;
 }
