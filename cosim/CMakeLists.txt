@@ -76,3 +76,4 @@ set_property(GLOBAL PROPERTY UAVCOSIM_CONTROLLER_LIBRARIES ${controller_librarie
 
 add_executable(uavcosim ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
 target_link_libraries(uavcosim PRIVATE cosim ${controller_libraries} CLI11::CLI11 fmt::fmt uavcosim_warnings)
+
