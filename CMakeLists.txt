@@ -36,6 +36,17 @@ if(UAVCOSIM_SANITIZE)
   target_compile_options(uavcosim_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
+# The fuzz build (the "fuzz" preset, fuzz/): every library instrumented for libFuzzer's coverage and the
+# sanitizers; only the uav library and the file parsers are built.
+option(UAVCOSIM_FUZZ "Build the libFuzzer targets of the file parsers (clang++ only; see docs/testing.md)" OFF)
+set(UAVCOSIM_FUZZ_SECONDS 20 CACHE STRING "Seconds per fuzz target in the test suite's short fuzz run")
+if(UAVCOSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "UAVCOSIM_FUZZ needs clang++ (libFuzzer): use the fuzz preset (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
@@ -51,6 +62,10 @@ if(UAVCOSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(UAVCOSIM_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
+endif()
 if(UAVCOSIM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -23,8 +23,12 @@ target_link_libraries(cosim
   PUBLIC uav nlohmann_json::nlohmann_json
   PRIVATE uavcosim_warnings SUMO::libsumocpp SUMO::libtracicpp tomlplusplus::tomlplusplus fmt::fmt pugixml::pugixml ZLIB::ZLIB)
 # `uavcosim plot` runs the figures' Python script from the source tree (UAVCOSIM_PLOT_SCRIPT overrides it).
+# Crowd keys are checked against SUMO's XML schemas, found next to the SUMO CMake config this build used
+# (SUMO_HOME is not always set: Debian's package does not set it).
+get_filename_component(uavcosim_sumo_data_dir "${SUMO_DIR}/../data" ABSOLUTE)
 target_compile_definitions(cosim PRIVATE
-  UAVCOSIM_PLOT_SCRIPT_DEFAULT="${PROJECT_SOURCE_DIR}/cosim/plot/uavcosim_plot.py")
+  UAVCOSIM_PLOT_SCRIPT_DEFAULT="${PROJECT_SOURCE_DIR}/cosim/plot/uavcosim_plot.py"
+  UAVCOSIM_SUMO_DATA_DIR="${uavcosim_sumo_data_dir}")
 
 # Controllers that register themselves when the program starts (UAVCOSIM_REGISTER_CONTROLLER) are OBJECT
 # libraries linked straight into each program: a static library's member that nothing refers to would be

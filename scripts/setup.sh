@@ -11,6 +11,7 @@ packages=(
   python3 python3-matplotlib ffmpeg parallel
   pybind11-dev python3-dev python3-numpy
   slurm-wlm munge
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -37,8 +37,8 @@ TEST(Braunschweig, TheRealCityRunsWithPersonsEnteringAndLeaving) {
 TEST(Braunschweig, TheShippedCityIsWhatTheImportScriptMakesOfItsSource) {
   const auto source = source_dir() / "../shared/scenarios/braunschweig-nord";
   if (!std::filesystem::exists(source / "bs_nord_walkcut.rou.xml"))
-    GTEST_SKIP() << "the source of the shipped city is not at " << source.lexically_normal()
-                 << " (only a development machine has it; the shipped copy runs without it)";
+    UAVCOSIM_SKIP_OR_FAIL("the source of the shipped city is not at " + source.lexically_normal().string() +
+                          " (only a development machine has it; the shipped copy runs without it)");
   const auto out = fresh_dir("braunschweig-import");
   const std::string command = "python3 '" + (source_dir() / "scripts/import-braunschweig.py").string() + "' '" +
                               source.string() + "' --out '" + out.string() + "' > /dev/null";

@@ -409,11 +409,16 @@ TEST(CosimBadInput, ARunThatFailsMidwayReplacesAnEarlierCompleteSummaryWithAFail
 
 TEST(CosimBadInput, AKilledRunLeavesNoCompleteSummary) {
   const auto out = fresh_dir("bad-killed");
-  const std::string cmd = "timeout -s KILL 0.4 '" + std::string(UAVCOSIM_BINARY) + "' run '" +
-                          (source_dir() / "routes/parade/parade.toml").string() + "' --out '" + out.string() +
-                          "' --quiet --set run.duration_s=100000 >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  EXPECT_NE(status, 0);
+  // Killed once its outputs are open (not after a fixed time: a loaded machine, or the sanitizer build,
+  // may still be loading SUMO then, and a kill before the start would prove nothing). 60 s at most.
+  const std::string partial = (out / "timeseries.csv.partial").string();
+  const std::string cmd = "'" + std::string(UAVCOSIM_BINARY) + "' run '" + (source_dir() / "routes/parade/parade.toml").string() +
+                          "' --out '" + out.string() + "' --quiet --set run.duration_s=100000 >/dev/null 2>&1 & pid=$!; i=0; "
+                          "while [ ! -e '" + partial + "' ] && [ $i -lt 1200 ] && kill -0 $pid 2>/dev/null; do sleep 0.05; i=$((i+1)); done; "
+                          "kill -KILL $pid 2>/dev/null; wait $pid; echo $?";
+  const CommandResult r = run_command(cmd);
+  ASSERT_TRUE(std::filesystem::exists(partial)) << "the run had not started (no " << partial << "); exit " << r.output;
+  EXPECT_EQ(r.output, "137\n");  // 128 + SIGKILL: it was killed, not ended
   EXPECT_FALSE(has_complete_summary(out));
   EXPECT_FALSE(std::filesystem::exists(out / "timeseries.csv"));  // only the .partial
 }

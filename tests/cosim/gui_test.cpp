@@ -37,7 +37,7 @@ std::string missing_gui_tools() {
   do {                                                           \
     const std::string missing = missing_gui_tools();             \
     if (!missing.empty()) {                                      \
-      GTEST_SKIP() << missing;                                   \
+      UAVCOSIM_SKIP_OR_FAIL(missing);                            \
     }                                                            \
   } while (false)
 

@@ -38,12 +38,20 @@ testing::CommandResult run_uavcosim_with(const std::string& env, const std::stri
 #define PLOT_OR_SKIP(result, args, ...)                                                                     \
   const testing::CommandResult result = run_uavcosim_with(std::string(__VA_ARGS__), "plot " + std::string(args)); \
   if (result.exit_code == kPlotMissingDependency && result.output.find("cannot import") != std::string::npos) { \
-    GTEST_SKIP() << "python3-matplotlib is not importable: " << result.output;                             \
+    UAVCOSIM_SKIP_OR_FAIL("python3-matplotlib is not importable: " + result.output);                        \
   }
 
-// A complete run of the walk fixture (six walkers, 3 UAVs, a failure at 3 s, 20 s) in a fresh folder.
-std::filesystem::path walk_run(const std::string& name, const std::string& extra = "") {
-  const auto out = fresh_dir(name);
+// The runs and the sweep the plot tests plot are made once, by PlotSetup.MakeTheRunsThePlotTestsShare
+// (a ctest fixture: FIXTURES_SETUP plot_runs, which every Plot* test requires), into a fixed folder of
+// the build tree; each test plots a copy of its own, since plotting writes into the folder and some
+// tests damage it. A test run by itself, outside ctest, makes what is missing there first.
+const std::filesystem::path shared_runs = UAVCOSIM_PLOT_RUNS_DIR;
+
+std::filesystem::path shared_walk_run(const std::string& extra) {
+  const auto out = shared_runs / (extra.empty() ? std::string("walk") : "walk-seed-43");
+  if (std::filesystem::exists(out / "summary.json")) return out;
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
   const auto result = run_uavcosim("run " + quoted(fixture("scenarios/walk.toml")) + " --out " + quoted(out) +
                                    " --quiet " + extra);
   EXPECT_EQ(result.exit_code, 0) << result.output;
@@ -51,12 +59,37 @@ std::filesystem::path walk_run(const std::string& name, const std::string& extra
 }
 
 // The plot tests' sweep (tests/fixtures/sweeps/plot.sweep.toml: uav.count x reading x 2 seeds, 4 s).
-std::filesystem::path plot_sweep(const std::string& name) {
-  const auto out = fresh_dir(name);
+std::filesystem::path shared_plot_sweep() {
+  const auto out = shared_runs / "sweep";
+  if (std::filesystem::exists(out / "sweep.csv")) return out;
+  std::filesystem::remove_all(out);
+  std::filesystem::create_directories(out);
   const auto result = run_uavcosim("sweep " + quoted(fixture("sweeps/plot.sweep.toml")) + " --out " + quoted(out) +
                                    " --jobs 2 --quiet");
   EXPECT_EQ(result.exit_code, 0) << result.output;
   return out;
+}
+
+std::filesystem::path copy_of(const std::filesystem::path& from, const std::string& name) {
+  const auto out = fresh_dir(name);
+  std::filesystem::copy(from, out, std::filesystem::copy_options::recursive);
+  return out;
+}
+
+// A complete run of the walk fixture (six walkers, 3 UAVs, a failure at 3 s, 20 s) in a fresh folder:
+// `extra` is "" or "--set sumo.seed=43", the two the fixture makes.
+std::filesystem::path walk_run(const std::string& name, const std::string& extra = "") {
+  EXPECT_TRUE(extra.empty() || extra == "--set sumo.seed=43") << extra;
+  return copy_of(shared_walk_run(extra), name);
+}
+
+std::filesystem::path plot_sweep(const std::string& name) { return copy_of(shared_plot_sweep(), name); }
+
+TEST(PlotSetup, MakeTheRunsThePlotTestsShare) {
+  std::filesystem::remove_all(shared_runs);  // made afresh by each ctest run: never an older binary's
+  EXPECT_TRUE(std::filesystem::exists(shared_walk_run("") / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(shared_walk_run("--set sumo.seed=43") / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(shared_plot_sweep() / "sweep.csv"));
 }
 
 struct Png {

@@ -236,6 +236,29 @@ TEST(CrowdKeys, MalformedKeysAndValuesAreRefusedWithTheKey) {
   expect_contains(load_error(shallow, {}), {"t.toml:4:", "crowd.vType.regular", "crowd.<element>.<id>.<attribute>"});
 }
 
+TEST(CrowdKeys, AMisspeltAttributeIsRefusedNamingTheElementWhatItKnowsTheClosestAndTheSchema) {
+  // SUMO 1.15 walks the file's 4 premium users without a word about "numbr": the key must not pass.
+  const auto dir = fresh_dir("crowd-misspelt");
+  const auto file = write_file(dir, "s.toml", "[sumo]\nconfig = \"" + crowd_cfg.string() + "\"\n");
+  const std::string error = load_error(file, {"crowd.personFlow.premium.numbr=300"});
+  expect_contains(error, {"--set crowd.personFlow.premium.numbr=300", "does not know the attribute 'numbr' of <personFlow>",
+                          "did you mean number?", "begin, ", "personsPerHour", "routes_file.xsd"});
+  expect_contains(load_error(file, {"crowd.vType.regular.maxspeed=1"}), {"did you mean maxSpeed?"});
+  // Far from every attribute: no guess, still the list.
+  const std::string far = load_error(file, {"crowd.vType.regular.wingspan=1"});
+  expect_contains(far, {"'wingspan' of <vType>", "maxSpeed"});
+  EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+}
+
+TEST(CrowdKeys, AMisspeltAttributeStopsTheBinaryBeforeAnythingRuns) {
+  const auto out = scratch_root() / "crowd-misspelt-run";
+  std::filesystem::remove_all(out);
+  const CommandResult r = run_crowd(out, "--set crowd.personFlow.premium.numbr=300");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  expect_contains(r.output, {"numbr", "did you mean number?"});
+  EXPECT_FALSE(std::filesystem::exists(out / "summary.json"));
+}
+
 TEST(CrowdKeys, StaticUsersWithACrowdKeyAreRefused) {
   expect_contains(load_error(fixture("static/four.toml"), {"crowd.vType.regular.maxSpeed=1"}),
                   {"--set crowd.vType.regular.maxSpeed=1", "[users] source = \"static\""});
@@ -305,6 +328,72 @@ TEST(CrowdDocuments, RelativeIncludesAndOutputPathsStillNameTheOriginalsFiles) {
   (void)documents.apply({{"vType", "u", "maxSpeed", "0.5", "--set"}});
   expect_contains(documents.text(0), {"href=\"" + (dir / "inner.add.xml").string() + "\"",
                                       "file=\"" + (dir / "data.xml").string() + "\"", "file=\"NUL\""});
+}
+
+}  // namespace
+}  // namespace cosim
+
+namespace cosim {
+namespace {
+
+using namespace testing;
+
+// --- SUMO's schemas ------------------------------------------------------------------------------
+
+TEST(SumoSchema, SumosOwnSchemasAreFoundWithoutSumoHomeAndKnowTheCrowdsAttributes) {
+  const std::filesystem::path dir = sumo_schema_dir();
+  ASSERT_FALSE(dir.empty()) << "no SUMO data/xsd found";
+  const SumoSchema& schema = sumo_input_schema();
+  ASSERT_FALSE(schema.files.empty());
+  // personFlow's own attributes and those of its base type (personBaseType, an xsd:extension).
+  for (const char* a : {"number", "begin", "end", "period", "perHour", "type", "departPos", "id"})
+    EXPECT_EQ(schema.attributes.at("personFlow").count(a), 1u) << a;
+  for (const char* a : {"maxSpeed", "speedDev", "color", "vClass", "jmCrossingGap"}) EXPECT_EQ(schema.attributes.at("vType").count(a), 1u) << a;
+  for (const char* e : {"person", "vehicle", "flow", "trip", "route", "walk", "param"}) EXPECT_FALSE(schema.attributes[e].empty()) << e;
+  EXPECT_EQ(schema.attributes.at("param").count("key"), 1u);
+  EXPECT_EQ(schema.attributes.at("personFlow").count("numbr"), 0u);
+}
+
+TEST(SumoSchema, AttributesComeFromNamedAndInlineTypesExtensionsGroupsAndIncludes) {
+  const auto dir = fresh_dir("schema-reader");
+  write_file(dir, "base.xsd", R"(<xs:schema xmlns:xs="http://www.w3.org/2001/XMLSchema">
+  <xs:attributeGroup name="common"><xs:attribute name="colour"/><xs:attributeGroup ref="inner"/></xs:attributeGroup>
+  <xs:attributeGroup name="inner"><xs:attribute name="depth"/></xs:attributeGroup>
+  <xs:complexType name="baseType"><xs:sequence><xs:element name="child"><xs:complexType><xs:attribute name="own"/></xs:complexType></xs:element></xs:sequence>
+    <xs:attribute name="id"/><xs:attributeGroup ref="common"/></xs:complexType>
+  <xs:complexType name="loopType"><xs:complexContent><xs:extension base="loopType"><xs:attribute name="l"/></xs:extension></xs:complexContent></xs:complexType>
+</xs:schema>)");
+  const auto root = write_file(dir, "root.xsd", R"(<xs:schema xmlns:xs="http://www.w3.org/2001/XMLSchema">
+  <xs:include schemaLocation="base.xsd"/>
+  <xs:element name="thing" type="thingType"/>
+  <xs:element name="open"><xs:complexType><xs:anyAttribute/></xs:complexType></xs:element>
+  <xs:element name="loop" type="loopType"/>
+  <xs:complexType name="thingType"><xs:complexContent><xs:extension base="baseType"><xs:attribute name="size"/></xs:extension></xs:complexContent></xs:complexType>
+</xs:schema>)");
+  const SumoSchema schema = read_sumo_schema({root});
+  EXPECT_EQ(schema.files.size(), 2u);
+  EXPECT_EQ(schema.attributes.at("thing"), (std::set<std::string>{"colour", "depth", "id", "size"}));
+  EXPECT_EQ(schema.attributes.at("child"), (std::set<std::string>{"own"}));  // not thing's: a child's own
+  EXPECT_EQ(schema.attributes.at("loop"), (std::set<std::string>{"l"}));     // a base type that is itself
+  EXPECT_EQ(schema.any_attribute, (std::set<std::string>{"open"}));
+  EXPECT_THROW((void)read_sumo_schema({dir / "missing.xsd"}), CrowdOverrideError);
+}
+
+TEST(SumoSchema, AnElementNoSchemaDeclaresIsChangedUnchecked) {
+  const auto dir = fresh_dir("schema-unknown-element");
+  write_file(dir, "t.add.xml", "<additional><gadget id=\"g\" size=\"1\"/></additional>\n");
+  const auto cfg = write_file(dir, "c.sumocfg", "<configuration><additional-files value=\"t.add.xml\"/></configuration>");
+  CrowdDocuments documents(cfg, sumo_input_files(cfg));
+  EXPECT_EQ(documents.apply({{"gadget", "g", "weight", "2", "--set"}}).size(), 1u);
+  EXPECT_EQ(documents.text(0), "<additional><gadget id=\"g\" size=\"1\" weight=\"2\"/></additional>\n");
+}
+
+TEST(SumoSchema, TheClosestNameIsAnEditOrTwoAwayIgnoringCase) {
+  const std::set<std::string> known{"begin", "end", "number", "period", "maxSpeed"};
+  EXPECT_EQ(closest_name("numbr", known), "number");
+  EXPECT_EQ(closest_name("MAXSPEED", known), "maxSpeed");
+  EXPECT_EQ(closest_name("bgein", known), "begin");
+  EXPECT_EQ(closest_name("wingspan", known), "");
 }
 
 }  // namespace

@@ -352,7 +352,7 @@ TEST(Sweep, ExtendingTheSweepRunsOnlyTheNewPointsAndAChangedOneIsRefused) {
 }
 
 TEST(Sweep, TheEmittedGnuParallelJobsGiveTheSameSweepCsv) {
-  if (std::system("command -v parallel >/dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel is not installed (scripts/setup.sh installs it)";
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0) UAVCOSIM_SKIP_OR_FAIL("GNU parallel is not installed (scripts/setup.sh installs it)");
   const auto reference = fresh_dir("parallel-reference");
   ASSERT_EQ(run_uavcosim("sweep " + quoted(kSweep) + " --out " + quoted(reference) + " --quiet").exit_code, 0);
 

@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of the co-simulation tests: paths, running the uavcosim binary, reading outputs.
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <array>
@@ -15,6 +16,22 @@
 #include <vector>
 
 namespace cosim::testing {
+
+/// UAVCOSIM_REQUIRE_ALL=1 (CI sets it, .ci/run): a test that cannot run here is a failure, not a skip, so
+/// that a machine missing a tool cannot pass the suite with parts of it unseen.
+inline bool require_all() {
+  const char* value = std::getenv("UAVCOSIM_REQUIRE_ALL");
+  return value != nullptr && std::string(value) == "1";
+}
+
+/// Skips the current test with `reason` (a std::string), or fails it with the same reason under
+/// UAVCOSIM_REQUIRE_ALL=1. Returns from the test body either way.
+#define UAVCOSIM_SKIP_OR_FAIL(reason)                                                               \
+  do {                                                                                              \
+    const std::string uavcosim_skip_reason_ = (reason);                                             \
+    if (::cosim::testing::require_all()) GTEST_FAIL() << "UAVCOSIM_REQUIRE_ALL=1 and this test cannot run: " << uavcosim_skip_reason_; \
+    GTEST_SKIP() << uavcosim_skip_reason_;                                                          \
+  } while (false)
 
 inline std::filesystem::path source_dir() { return UAVCOSIM_SOURCE_DIR; }
 inline std::filesystem::path fixture(const std::string& relative) { return source_dir() / "tests/fixtures" / relative; }

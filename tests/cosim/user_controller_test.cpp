@@ -19,7 +19,7 @@ const std::filesystem::path greedy_scenario = fixture("controllers/greedy.toml")
 
 #define SKIP_WITHOUT_GREEDY()                                                                                  \
   if (uav::find_controller("greedy") == nullptr)                                                               \
-  GTEST_SKIP() << "examples/controllers is not in UAVCOSIM_CONTROLLERS"
+  UAVCOSIM_SKIP_OR_FAIL("examples/controllers is not in UAVCOSIM_CONTROLLERS")
 
 CommandResult run_greedy(const std::filesystem::path& out, const std::string& extra = "") {
   return run_uavcosim("run '" + greedy_scenario.string() + "' --out '" + out.string() + "' --quiet " + extra);

@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Self-test of slurm-cluster.sh: start a private single-node Slurm in a temporary folder, run a 4-task
 # job array on it, check each task's output, stop the cluster. Exit 0 on success, 77 (skip) when Slurm or
-# munge cannot run here, 1 on failure. The cluster is stopped on every exit path.
+# munge cannot run here (1 under UAVCOSIM_REQUIRE_ALL=1), 1 on failure. The cluster is stopped on every exit path.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
 cluster=$here/slurm-cluster.sh
+# shellcheck source=../skip.sh
+. "$here/../skip.sh"
 tasks=4
 
 if ! why=$("$cluster" available 2>&1); then
-  echo "SKIP: slurm_cluster_selftest: $why"
-  exit 77
+  skip "slurm_cluster_selftest: $why"
 fi
 
 dir=$(mktemp -d /tmp/uavcosim-slurm.XXXXXX)

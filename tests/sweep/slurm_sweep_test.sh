@@ -2,17 +2,19 @@
 # Sweep.SlurmJobArrayGivesTheSameSweepCsv: the Slurm script that `uavcosim sweep --emit slurm` writes,
 # submitted to a real single-node Slurm (slurm-cluster.sh starts its daemons in a temporary folder),
 # gives byte for byte the sweep.csv of the same sweep run by `uavcosim sweep` itself.
-# Usage: slurm_sweep_test.sh UAVCOSIM_BINARY SOURCE_DIR. Exit 0 pass, 1 fail, 77 skip (no Slurm here).
+# Usage: slurm_sweep_test.sh UAVCOSIM_BINARY SOURCE_DIR. Exit 0 pass, 1 fail, 77 skip (no Slurm here;
+# 1 under UAVCOSIM_REQUIRE_ALL=1).
 set -euo pipefail
 binary=$1
 source_dir=$2
 here=$(cd "$(dirname "$0")" && pwd)
 cluster=$here/slurm-cluster.sh
+# shellcheck source=../skip.sh
+. "$here/../skip.sh"
 sweep=$source_dir/tests/fixtures/sweeps/walk.sweep.toml
 
 if ! why=$("$cluster" available 2>&1); then
-  echo "SKIP: a real Slurm cannot run here: $why (scripts/setup.sh installs slurm-wlm and munge; it needs root)"
-  exit 77
+  skip "a real Slurm cannot run here: $why (scripts/setup.sh installs slurm-wlm and munge; it needs root)"
 fi
 
 dir=$(mktemp -d /tmp/uavcosim-slurm-sweep.XXXXXX)

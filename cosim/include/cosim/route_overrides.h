@@ -38,8 +38,10 @@
 /// - Determinism: the same files and keys give byte-identical written files.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,6 +54,34 @@ class CrowdOverrideError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// The attributes SUMO's XML schemas declare for each element of route and additional files: crowd
+/// keys are checked against them, because SUMO 1.15 neither warns about nor refuses an attribute it does
+/// not know (a misspelt `numbr` would silently leave `number` at the file's value).
+struct SumoSchema {
+  std::vector<std::filesystem::path> files;  ///< Every schema file read (the roots and what they include).
+  /// Element name -> the attributes of every declaration of that name (a `flow` in an additional file
+  /// is a calibrator's, in a route file a vehicle flow's: the union of both is accepted).
+  std::map<std::string, std::set<std::string>> attributes;
+  std::set<std::string> any_attribute;  ///< Elements whose schema allows any attribute (xsd:anyAttribute).
+};
+
+/// Reads `roots` and the schemas they include or import: elements' attributes from their complexType
+/// (named or inline), its complexContent/simpleContent extensions and restrictions (recursively through
+/// the base types) and attributeGroup references. Throws CrowdOverrideError naming a file that does not parse.
+[[nodiscard]] SumoSchema read_sumo_schema(const std::vector<std::filesystem::path>& roots);
+
+/// The folder of SUMO's schemas (`data/xsd`): $SUMO_HOME/data/xsd when it is set and has them, else the
+/// data folder next to the SUMO CMake config the build found, else /usr/share/sumo/data/xsd or
+/// /usr/local/share/sumo/data/xsd. Empty when none has routes_file.xsd.
+[[nodiscard]] std::filesystem::path sumo_schema_dir();
+
+/// routes_file.xsd and additional_file.xsd of sumo_schema_dir(), read once; no files when none is found.
+[[nodiscard]] const SumoSchema& sumo_input_schema();
+
+/// The closest of `known` to `name` (edit distance, ignoring case) if it is close enough to be a likely
+/// misspelling, else "".
+[[nodiscard]] std::string closest_name(const std::string& name, const std::set<std::string>& known);
 
 /// The run's folder for changed input files, relative to its output folder.
 inline constexpr const char* crowd_folder = "crowd";

@@ -5,6 +5,7 @@
 #include "cosim/scenario.h"
 #include "scenario/crowd_keys.h"
 #include "scenario/scenario_keys.h"
+#include "toml_where.h"
 
 #include <algorithm>
 #include <string>
@@ -20,7 +21,7 @@ FailureOverride parse_failure_override(const std::string& key, const std::string
   const auto dot = key.find('.');
   FailureOverride o{static_cast<std::size_t>(std::stoul(key.substr(0, dot))), key.substr(dot + 1), where, {}};
   try {
-    o.parsed = toml::parse("v = " + value);
+    o.parsed = detail::parse_toml_text("v = " + value);
   } catch (const toml::parse_error&) {
     throw ScenarioError(where + ": [failures] " + o.field + " must be a number" +
                         (o.field == "uav_ids" ? std::string(" array, e.g. [0, 3]") : std::string()));
@@ -44,7 +45,7 @@ Overrides parse_overrides(const std::vector<std::string>& overrides) {
     const std::string value = o.substr(eq + 1);
     if (parsed.section == "crowd") {
       try {
-        parsed.parsed = toml::parse("v = " + value);
+        parsed.parsed = detail::parse_toml_text("v = " + value);
       } catch (const toml::parse_error&) {
         parsed.parsed = toml::table{{"v", value}};
       }
@@ -74,7 +75,7 @@ Overrides parse_overrides(const std::vector<std::string>& overrides) {
                           (known_keys_of(parsed.section).empty() ? std::string(" (no such section)")
                                                                  : " (known: " + known_keys_of(parsed.section) + ")"));
     try {
-      parsed.parsed = toml::parse("v = " + value);
+      parsed.parsed = detail::parse_toml_text("v = " + value);
     } catch (const toml::parse_error&) {
       parsed.parsed = toml::table{{"v", value}};  // a bare word: the string itself
     }

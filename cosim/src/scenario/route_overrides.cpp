@@ -127,6 +127,21 @@ std::string joined(const std::vector<std::string>& items, std::size_t shown = 12
   return text;
 }
 
+// SUMO 1.15 loads an element with an attribute it does not know without a word, so a misspelt key would
+// change nothing: refuse what its schema does not declare. An element the schema does not declare (or no
+// schema at all) cannot be checked and is accepted, as SUMO accepts it.
+void check_attribute_is_known(const CrowdOverride& o, const SumoSchema& schema) {
+  const auto it = schema.attributes.find(o.element);
+  if (it == schema.attributes.end() || schema.any_attribute.count(o.element) > 0 || it->second.count(o.attribute) > 0) return;
+  std::string files;
+  for (const fs::path& file : schema.files) files += (files.empty() ? "" : ", ") + file.string();
+  std::string message = o.where + ": " + o.key() + ": SUMO does not know the attribute '" + o.attribute + "' of <" + o.element + ">";
+  if (const std::string close = closest_name(o.attribute, it->second); !close.empty()) message += " (did you mean " + close + "?)";
+  message += "; the attributes <" + o.element + "> has: " + joined({it->second.begin(), it->second.end()}, it->second.size()) +
+             " (from SUMO's XML schema: " + files + ")";
+  throw CrowdOverrideError(message);
+}
+
 }  // namespace
 
 std::string CrowdOverride::key() const {
@@ -264,6 +279,8 @@ std::vector<CrowdChange> CrowdDocuments::apply(const std::vector<CrowdOverride>&
           if (ids_seen.insert(id.value()).second) ids_of_tag.emplace_back(id.value());
           return;
         }
+        // Checked once the element is there: a key whose element is missing is told that first.
+        if (!found) check_attribute_is_known(o, sumo_input_schema());
         found = true;
         document.changed = true;
         pugi::xml_node element = node;

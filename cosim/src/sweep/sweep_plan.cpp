@@ -126,7 +126,7 @@ std::string read_bytes(const std::filesystem::path& file) {
 
 std::uint64_t seed_value(const std::string& toml_text, const std::string& key) {
   try {
-    const toml::table t = toml::parse("v = " + toml_text);
+    const toml::table t = detail::parse_toml_text("v = " + toml_text);
     if (const auto* v = t.get("v")->as_integer(); v && v->get() >= 0) return static_cast<std::uint64_t>(v->get());
   } catch (const toml::parse_error&) {
   }
@@ -147,7 +147,7 @@ std::uint64_t fnv1a64(const std::string& bytes) {
 std::string display_value(const std::string& toml_text) {
   if (toml_text.size() >= 2 && toml_text.front() == '"') {
     try {
-      const toml::table t = toml::parse("v = " + toml_text);
+      const toml::table t = detail::parse_toml_text("v = " + toml_text);
       if (const auto* v = t.get("v")->as_string()) return v->get();
     } catch (const toml::parse_error&) {
     }
