@@ -412,10 +412,12 @@ TEST(CosimBadInput, AKilledRunLeavesNoCompleteSummary) {
   // Killed once its outputs are open (not after a fixed time: a loaded machine, or the sanitizer build,
   // may still be loading SUMO then, and a kill before the start would prove nothing). 60 s at most.
   const std::string partial = (out / "timeseries.csv.partial").string();
-  const std::string cmd = "'" + std::string(UAVCOSIM_BINARY) + "' run '" + (source_dir() / "routes/parade/parade.toml").string() +
-                          "' --out '" + out.string() + "' --quiet --set run.duration_s=100000 >/dev/null 2>&1 & pid=$!; i=0; "
-                          "while [ ! -e '" + partial + "' ] && [ $i -lt 1200 ] && kill -0 $pid 2>/dev/null; do sleep 0.05; i=$((i+1)); done; "
-                          "kill -KILL $pid 2>/dev/null; wait $pid; echo $?";
+  // (Appended piece by piece: GCC 12's -Wrestrict misreads a long chain of "literal" + std::string.)
+  std::string cmd = uavcosim_command();
+  cmd += " run '" + (source_dir() / "routes/parade/parade.toml").string() + "' --out '" + out.string() + "'";
+  cmd += " --quiet --set run.duration_s=100000 >/dev/null 2>&1 & pid=$!; i=0; while [ ! -e '";
+  cmd += partial;
+  cmd += "' ] && [ $i -lt 1200 ] && kill -0 $pid 2>/dev/null; do sleep 0.05; i=$((i+1)); done; kill -KILL $pid 2>/dev/null; wait $pid; echo $?";
   const CommandResult r = run_command(cmd);
   ASSERT_TRUE(std::filesystem::exists(partial)) << "the run had not started (no " << partial << "); exit " << r.output;
   EXPECT_EQ(r.output, "137\n");  // 128 + SIGKILL: it was killed, not ended

@@ -349,7 +349,7 @@ TEST(SumoSchema, SumosOwnSchemasAreFoundWithoutSumoHomeAndKnowTheCrowdsAttribute
   for (const char* a : {"number", "begin", "end", "period", "perHour", "type", "departPos", "id"})
     EXPECT_EQ(schema.attributes.at("personFlow").count(a), 1u) << a;
   for (const char* a : {"maxSpeed", "speedDev", "color", "vClass", "jmCrossingGap"}) EXPECT_EQ(schema.attributes.at("vType").count(a), 1u) << a;
-  for (const char* e : {"person", "vehicle", "flow", "trip", "route", "walk", "param"}) EXPECT_FALSE(schema.attributes[e].empty()) << e;
+  for (const char* e : {"person", "vehicle", "flow", "trip", "route", "walk", "param"}) EXPECT_FALSE(schema.attributes.at(e).empty()) << e;
   EXPECT_EQ(schema.attributes.at("param").count("key"), 1u);
   EXPECT_EQ(schema.attributes.at("personFlow").count("numbr"), 0u);
 }
