@@ -31,7 +31,8 @@ mkdir -p "$findings"
 # -timeout: one input taking 10 s is a hang; -rss_limit_mb: more than 2 GB is a finding too (a huge
 # sweep). The fuzzer's own scratch files go to its own folder under /tmp (fuzz_support.h).
 "$binary" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -artifact_prefix="$findings/" -print_final_stats=1 2>&1 | tail -n 40
+  -artifact_prefix="$findings/" -print_final_stats=1 2>&1 |
+  sed '/Recommended dictionary/,/End of recommended dictionary/d' | tail -n 40
 status=${PIPESTATUS[0]}
 rm -rf "/tmp/uavcosim-fuzz-"[0-9]*
 exit "$status"
