@@ -20,7 +20,7 @@ const std::filesystem::path greedy_scenario = fixture("controllers/greedy.toml")
 
 #define SKIP_WITHOUT_GREEDY()                                                                                  \
   if (uav::find_controller("greedy") == nullptr)                                                               \
-  GTEST_SKIP() << "examples/controllers is not in UAVCOSIM_CONTROLLERS"
+  UAVCOSIM_SKIP_OR_FAIL("examples/controllers is not in UAVCOSIM_CONTROLLERS")
 
 // The error of loading a sweep over greedy's scenario with `axes` (empty when it loads).
 std::string error_of_sweep(const std::filesystem::path& dir, const std::string& axes) {
