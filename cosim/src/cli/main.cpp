@@ -120,7 +120,7 @@ constexpr int kExitUsage = 2;
 constexpr const char* kExitCodes =
     "Exit status: 0 success; 1 error (one message on stderr; sweep, collect: some runs failed or are unfinished);\n"
     "2 usage (a bad command line); 3 plot: python3, matplotlib or the plotting script is missing;\n"
-    "130 interrupted (Ctrl-C, SIGTERM; a sweep resumes when rerun); 128+N: task or plot whose child was killed by signal N.\n";
+    "130 interrupted (Ctrl-C; a sweep also on SIGTERM, and resumes when rerun); 128+N: task or plot whose child was killed by signal N.\n";
 
 // What --version prints: ours and the commit this binary was built from (the build_id summary.json
 // records, build_id.h: one source for both), and libsumo's.
