@@ -11,6 +11,7 @@ find_package(SUMO CONFIG PATHS /usr/share/sumo/cmake)
 
 set(cosim_dir ${PROJECT_SOURCE_DIR}/cosim)
 add_library(cosim_parsers STATIC
+  ${cosim_dir}/src/edit_distance.cpp
   ${cosim_dir}/src/scenario/crowd_keys.cpp
   ${cosim_dir}/src/scenario/initial_placement.cpp
   ${cosim_dir}/src/scenario/overrides.cpp

@@ -4,6 +4,7 @@
 // a sweep's outputs (plot_command.h).
 
 #include "cosim/build_id.h"
+#include "cosim/edit_distance.h"
 #include "cosim/cosim.h"
 #include "cosim/plot_command.h"
 #include "cosim/scenario.h"
@@ -131,22 +132,6 @@ std::string version_text() {
                      id.value("modified", false) ? ", modified" : "", cosim::libsumo_version());
 }
 
-// Levenshtein distance, for "did you mean".
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 // The first argument that is not an option names the subcommand (the program itself has only --help and
 // --version). When it names none, says so with the closest one, as git does, and returns false: CLI11 would
 // only say "The following argument was not expected".
@@ -158,7 +143,7 @@ bool subcommand_known(const CLI::App& app, int argc, char** argv) {
     std::size_t best = std::string::npos;
     for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
       if (sub->get_name() == arg) return true;
-      const std::size_t d = edit_distance(arg, sub->get_name());
+      const std::size_t d = cosim::edit_distance(arg, sub->get_name());
       if (d < best) best = d, closest = sub->get_name();
     }
     fmt::print(stderr, "uavcosim: '{}' is not a command{}\nRun with --help for the commands.\n", arg,

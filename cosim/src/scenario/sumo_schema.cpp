@@ -1,6 +1,7 @@
 // SUMO's XML schemas as a table of element -> attributes, for checking crowd keys' attribute names.
 
 #include "cosim/route_overrides.h"
+#include "cosim/edit_distance.h"
 
 #include <pugixml.hpp>
 
@@ -153,21 +154,9 @@ std::string closest_name(const std::string& name, const std::set<std::string>& k
   std::string best;
   std::size_t best_distance = std::string::npos;
   for (const std::string& candidate : known) {
-    const std::string b = lower(candidate);
-    // Levenshtein distance, one row at a time.
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-      std::size_t diagonal = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= b.size(); ++j) {
-        const std::size_t above = row[j];
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-        diagonal = above;
-      }
-    }
-    if (row[b.size()] < best_distance) {
-      best_distance = row[b.size()];
+    const std::size_t distance = edit_distance(a, lower(candidate));
+    if (distance < best_distance) {
+      best_distance = distance;
       best = candidate;
     }
   }
