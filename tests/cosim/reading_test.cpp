@@ -73,11 +73,18 @@ TEST(PaperReading, ASwarmStartingOutOfRangeOfEveryUserIsWarnedAboutAndNeverServe
   EXPECT_EQ(run.summary["time_averaged"]["regular"]["served_frac"].get<double>(), 0.0);
 }
 
-TEST(PaperReading, ASwarmStartingOverTheCrowdGetsNoWarning) {
+TEST(PaperReading, ASwarmStartingOverTheCrowdGetsNoOutOfRangeWarning) {
   const RunOutcome run = run_fixture("near-paper", "corner.toml", "");
   ASSERT_EQ(run.command.exit_code, 0) << run.command.output;
   EXPECT_EQ(run.command.output.find("warning: at t"), std::string::npos) << run.command.output;
-  EXPECT_TRUE(run.summary["warnings"].empty());
+  // The printed controller serves its crowd at first and then loses it (docs/reproduction.md): the
+  // warning of nobody served for 30 s in a row may come, but only after the swarm had served someone.
+  for (const auto& w : run.summary["warnings"]) {
+    const std::string text = w.get<std::string>();
+    EXPECT_NE(text.rfind("at t = ", 0), 0U) << text;
+    EXPECT_EQ(text.rfind("no UAV served any user from t = ", 0), 0U) << text;
+  }
+  EXPECT_GT(run.summary["time_averaged"]["premium"]["served_frac"].get<double>(), 0.0);
 }
 
 TEST(RobustReading, FollowsACrowdThatSplitsInTwoDirections) {
