@@ -261,6 +261,14 @@ int main(int argc, char** argv) {
         }
         fmt::print("| `{}` | {} | `{}` | {} |\n", k.key, k.unit, k.default_value, k.description);
       }
+      // Controllers that declare no key have no table above; they are modes all the same.
+      bool any_without_keys = false;
+      for (const uav::ControllerInfo* info : uav::registered_controllers()) {
+        if (!info->keys.empty()) continue;
+        if (!any_without_keys) fmt::print("\n### [control], modes without keys of their own\n\n| mode | what |\n|---|---|\n");
+        any_without_keys = true;
+        fmt::print("| `{}` | {} |\n", info->name, info->description);
+      }
       return 0;
     }
     if (*sweep) return cosim::sweep_command(sweep_args);
