@@ -34,11 +34,12 @@ void SwarmParams::validate() const {
       throw std::invalid_argument("control." + name + ": not a known controller (known: " + known_controller_names() + ")");
     for (const auto& [key, value] : values) {
       const ControllerKey* declared = find_key(*info, key);
-      std::string known;
-      for (const ControllerKey& k : info->keys) known += (known.empty() ? "" : ", ") + k.name;
-      if (!declared)
+      if (!declared) {
+        std::string known;
+        for (const ControllerKey& k : info->keys) known += (known.empty() ? "" : ", ") + k.name;
         throw std::invalid_argument("control." + name + "." + key + ": not a key of controller \"" + name +
                                     "\" (its keys: " + (known.empty() ? "none" : known) + ")");
+      }
       (void)declared->checked(value, "control." + name + "." + key);
     }
   }

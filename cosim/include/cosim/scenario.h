@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cosim {
@@ -109,6 +110,12 @@ struct ScenarioKey {
 /// event index of at most 6 digits, field time_s, fraction or uav_ids. Whether event N exists is checked
 /// by load_scenario.
 [[nodiscard]] bool is_failures_key(const std::string& key);
+
+/// The table and key of a dotted scenario key (not a crowd or failures key): "radio.noise_dbm" →
+/// {"radio", "noise_dbm"}; "control.<name>.<key>", a key of a controller that keeps its keys in
+/// [control.<name>], → {"control.<name>", "<key>"}. Whether the key exists is not checked; a key without
+/// a dot gives an empty table.
+[[nodiscard]] std::pair<std::string, std::string> split_scenario_key(const std::string& dotted);
 
 /// Reads, resolves and validates a scenario file. `overrides` are "section.key=value" strings applied
 /// on top of the file (value in TOML syntax; a bare word is a string), "crowd.<element>.<id>.<attribute>=value"

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <string>
+#include <tuple>
 
 namespace cosim {
 namespace detail {
@@ -64,12 +65,7 @@ Overrides parse_overrides(const std::vector<std::string>& overrides) {
       out.failures.push_back(parse_failure_override(parsed.key, value, parsed.where));
       continue;
     }
-    // control.<name>.<key>: a key of a controller that keeps its keys in [control.<name>].
-    if (parsed.section == "control" && parsed.key.find('.') != std::string::npos) {
-      const auto last = parsed.key.rfind('.');
-      parsed.section = "control." + parsed.key.substr(0, last);
-      parsed.key = parsed.key.substr(last + 1);
-    }
+    std::tie(parsed.section, parsed.key) = split_scenario_key(parsed.section + "." + parsed.key);
     if (!find_binding(parsed.section, parsed.key))
       throw ScenarioError(parsed.where + ": [" + parsed.section + "] " + parsed.key + " is not a known key" +
                           (known_keys_of(parsed.section).empty() ? std::string(" (no such section)")
@@ -126,6 +122,19 @@ void apply_failure_overrides(std::vector<uav::FailureEvent>& events, std::vector
 }
 
 }  // namespace detail
+
+std::pair<std::string, std::string> split_scenario_key(const std::string& dotted) {
+  const auto dot = dotted.find('.');
+  if (dot == std::string::npos) return {"", dotted};
+  std::string section = dotted.substr(0, dot), key = dotted.substr(dot + 1);
+  // control.<name>.<key>: a key of a controller that keeps its keys in [control.<name>].
+  if (section == "control" && key.find('.') != std::string::npos) {
+    const auto last = key.rfind('.');
+    section = "control." + key.substr(0, last);
+    key = key.substr(last + 1);
+  }
+  return {section, key};
+}
 
 bool is_failures_key(const std::string& key) {
   if (key.rfind("failures.", 0) != 0) return false;

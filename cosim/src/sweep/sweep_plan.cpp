@@ -92,13 +92,9 @@ void check_key(const std::string& key, const std::string& where) {
                        "crowd.personFlow.premium.number");
     return;
   }
-  // section.key, or control.<controller>.<key> for a controller that keeps its keys in [control.<name>].
-  for (const auto dot : {key.find('.'), key.rfind('.')}) {
-    if (dot == std::string::npos) continue;
-    const std::string section = key.substr(0, dot), name = key.substr(dot + 1);
-    for (const ScenarioKey& k : scenario_keys())
-      if (k.section == section && k.key == name && section != "failures") return;
-  }
+  const auto [section, name] = split_scenario_key(key);
+  for (const ScenarioKey& k : scenario_keys())
+    if (k.section == section && k.key == name && section != "failures") return;
   throw SweepError(where + ": \"" + key + "\" is not a scenario key (`uavcosim keys` lists them; crowd keys are " +
                    "crowd.<element>.<id>.<attribute>)");
 }
