@@ -49,6 +49,10 @@ CASES = {
     "turn (L corner)": ("routes/turn/turn.toml", []),
     "rectangle, fixed users": ("routes/paper/rectangle.toml", []),
     "rectangle, walking": ("routes/paper/rectangle-walking.toml", []),
+    # A premium block beside a regular crowd, fewer UAVs, slow convergence: the class where a trigger
+    # that waits for a stalled rate never fires (routes/study/gathering*.toml; issue 17).
+    "gathering, dense block, fixed": ("routes/study/gathering.toml", ["users.file=gathering-dense.users.csv"]),
+    "gathering, tight block, walking": ("routes/study/gathering-walking.toml", ["sumo.config=gathering-tight.sumocfg"]),
 }
 
 # The robust reading's departures from the paper, as (key, paper value, robust value).
@@ -62,6 +66,7 @@ DEPARTURES = [
     ("control.lattice_range_m", "120.0", "0.0"),
     ("control.seek_speed_mps", "12.0", "0.0"),
     ("control.release_idle_channels", "true", "false"),
+    ("control.switch_reach_horizon_s", "10.0", "0.0"),
     ("uav.overflow_to_next_uav", "true", "false"),
 ]
 
@@ -92,6 +97,7 @@ def verdict_variants():
         for k in (4, 8, 16):
             out.append((f"{reading}, K = {k}", [f"control.reading={reading}", f"radio.channels={k}"]))
     out.append(("flocking, K = 8", ["control.mode=flocking"]))
+    out.append(("flocking + switching, K = 8", ["control.mode=flocking_switching"]))
     out.append(("static, K = 8", ["control.mode=static"]))
     return out
 
@@ -144,7 +150,8 @@ FIRST_CASES = [
      ["radio.noise_dbm=-102.2", "qos.premium_target_mbps=300", "qos.regular_target_mbps=100"]),
 ]
 FIRST_VARIANTS = [("paper", ["control.reading=paper"]), ("robust", ["control.reading=robust"]),
-                  ("flocking", ["control.mode=flocking"])]
+                  ("flocking", ["control.mode=flocking"]),
+                  ("flocking + switching", ["control.mode=flocking_switching"])]
 
 
 def final_uavs(out):

@@ -24,7 +24,8 @@ from page_regions import fill_regions
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 CONTROLLERS = {("qos", "paper"): "paper (as printed)", ("qos", "robust"): "robust",
-               ("flocking", "paper"): "flocking", ("static", "paper"): "static", ("kmeans", "paper"): "kmeans (centralised)"}
+               ("flocking", "paper"): "flocking", ("flocking_switching", "paper"): "flocking + switching",
+               ("static", "paper"): "static", ("kmeans", "paper"): "kmeans (centralised)"}
 
 VERDICT_COLUMNS = [
     ("P satisfied", "converged_premium_satisfied_frac", 2),
@@ -34,7 +35,10 @@ VERDICT_COLUMNS = [
     ("P recovery [s]", "premium_recovery_s", 1),
     ("R recovery [s]", "regular_recovery_s", 1),
     ("flown per UAV [m]", "mean_distance_flown_m", 0),
-    ("min separation [m]", "converged_min_uav_separation_m", 0),
+    # P0's two constraints besides QoS: d <= |q_i - q_j| (each step's smallest distance, averaged over the
+    # converged window; d = 100 m in every study crowd) and the backhaul (links <= r) connected.
+    ("min separation [m]", "converged_mean_min_uav_separation_m", 0),
+    ("backhaul connected", "converged_backhaul_connected_frac", 2),
 ]
 
 FIG5_COLUMNS = [
@@ -110,6 +114,12 @@ def make_tables(out_root):
         [dict(r, route="turn") for r in read_sweep(out_root, "turn")] +
         [dict(r, route="split") for r in read_sweep(out_root, "split")] +
         [dict(r, route="Braunschweig north") for r in read_sweep(out_root, "city")], "crowd", lambda r: r["route"])
+    def layout(r):  # gathering-dense.users.csv / gathering-dense.sumocfg -> dense
+        path = r.get("users.file") or r.get("sumo.config")
+        return os.path.basename(path).split(".")[0].removeprefix("gathering-")
+
+    tables["gathering"] = lambda: verdict_table(read_sweep(out_root, "gathering"), "layout", layout)
+    tables["gathering-walking"] = lambda: verdict_table(read_sweep(out_root, "gathering-walking"), "layout", layout)
     tables["fig5"] = lambda: fig5_table(read_sweep(out_root, "fig5"))
     tables["fig5-walking"] = lambda: fig5_table(read_sweep(out_root, "fig5-walking"))
     return tables

@@ -17,7 +17,8 @@ bin=${UAVCOSIM_BIN:-build/release/cosim/uavcosim}
 [ -x "$bin" ] || scripts/build.sh release
 start=$(date +%s)
 sweeps=(routes/study/turn routes/study/split routes/study/share routes/study/speed routes/study/size
-        routes/paper/fig5 routes/paper/fig5-walking routes/study/city)
+        routes/study/gathering routes/study/gathering-walking routes/paper/fig5 routes/paper/fig5-walking
+        routes/study/city)
 for s in "${sweeps[@]}"; do
   name=$(basename "$s")
   t0=$(date +%s)

@@ -114,7 +114,7 @@ TEST(ScenarioControllerKeys, AKeyNoControllerKnowsIsRefusedNamingTheKnownOnes) {
   EXPECT_NE(error_of(write_file(dir, "t.toml", minimal), {"control.attraction=strong"}).find("\"qos\", \"constant\""),
             std::string::npos);
   const std::string mode = error_of(write_file(dir, "u.toml", minimal), {"control.mode=greedyy"});
-  EXPECT_NE(mode.find("not a known controller (known: qos, flocking, static, kmeans"), std::string::npos) << mode;
+  EXPECT_NE(mode.find("not a known controller (known: qos, flocking, flocking_switching, static, kmeans"), std::string::npos) << mode;
   EXPECT_NE(mode.find("--set control.mode=greedyy"), std::string::npos) << mode;
 }
 

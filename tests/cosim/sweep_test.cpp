@@ -407,8 +407,8 @@ TEST(SweepFiles, EveryShippedSweepPlansAndEachOfItsPointsLoads) {
 TEST(SweepDocs, DocsSweepsMdNamesEveryMetricOfSweepCsv) {
   const std::string doc = read_text(testing::source_dir() / "docs/sweeps.md");
   for (const SweepMetric& m : sweep_metrics()) {
-    // The converged_* rows are named by their first and last member.
-    const bool converged = m.name.rfind("converged_", 0) == 0 && m.name != "converged_min_uav_separation_m";
+    // The per-class converged_* rows are named by their first and last member.
+    const bool converged = m.name.rfind("converged_premium_", 0) == 0 || m.name.rfind("converged_regular_", 0) == 0;
     if (!converged) {
       EXPECT_NE(doc.find("`" + m.name + "`"), std::string::npos) << m.name;
     }

@@ -170,6 +170,47 @@ TEST(ChannelSwitcher, PerUserARisingRateNeverSwitchesAndTheFirstStepAtOrBelowIts
   EXPECT_EQ(switches[0].uav, 0);
 }
 
+// The reach test (reach_horizon_s = H): a rate rising linearly, C(t) = 20 + s·t Mbps, target 100 Mbps,
+// sampled every 0.5 s. s_m = (C − μ_m)/(t − t̄_m) is exactly s for a linear rate, so at the first decision
+// (t = τ = 5 s) the UAV switches iff C(5) + H·s < 100, i.e. s < 80/(5 + H): 5.33 Mbps/s for H = 10 s.
+// Returns the time of the first switch, or -1 when none happened before the user reached its target.
+double first_reach_switch_s(double slope_mbps_per_s, double horizon_s) {
+  Fixture f;
+  ChannelSwitchParams params;
+  params.reach_horizon_s = horizon_s;
+  ChannelSwitcher switcher(3, params);
+  for (double t = 0.0; t <= 30.0; t += 0.5) {
+    f.qos.rate_mbps[0] = 20.0 + slope_mbps_per_s * t;
+    f.qos.satisfied[0] = f.qos.rate_mbps[0] >= 100.0;
+    if (!f.step(switcher, t).empty()) return t;
+  }
+  return -1.0;
+}
+
+TEST(ChannelSwitcher, ReachTestSwitchesAtTheFirstDecisionWhenTheSlopeCannotReachTheTargetWithinH) {
+  EXPECT_DOUBLE_EQ(first_reach_switch_s(5.2, 10.0), 5.0);   // 46 + 52 = 98 < 100
+  EXPECT_DOUBLE_EQ(first_reach_switch_s(1.0, 10.0), 5.0);   // a creep: 25 + 10 < 100
+}
+
+TEST(ChannelSwitcher, ReachTestNeverSwitchesAUserThatReachesItsTargetWithinH) {
+  EXPECT_DOUBLE_EQ(first_reach_switch_s(5.5, 10.0), -1.0);  // 47.5 + 55 ≥ 100, and more so later
+  // A longer horizon forgives a slower rise: s = 3 Mbps/s reaches 100 within 30 s of t = 5 (35 + 90).
+  EXPECT_DOUBLE_EQ(first_reach_switch_s(3.0, 30.0), -1.0);
+}
+
+TEST(ChannelSwitcher, WithoutTheReachTestARisingRateNeverSwitches) {
+  EXPECT_DOUBLE_EQ(first_reach_switch_s(1.0, 0.0), -1.0);  // the paper: C_m > μ_m at every step
+}
+
+TEST(ChannelSwitcher, ReachTestKeepsThePapersStallCondition) {
+  Fixture f;
+  ChannelSwitchParams params;
+  params.reach_horizon_s = 1e6;  // reach is never the reason here: a constant rate is a stall
+  ChannelSwitcher switcher(3, params);
+  for (double t = 0.0; t < 5.0 - 1e-6; t += 0.1) EXPECT_TRUE(f.step(switcher, t).empty());
+  EXPECT_EQ(f.step(switcher, 5.0).size(), 1u);
+}
+
 TEST(ChannelSwitcher, PerUserHistoryFollowsTheUserIdentityNotItsIndex) {
   Fixture f;
   f.qos.satisfied = {1, 1};
@@ -194,6 +235,17 @@ TEST(ChannelSwitcher, PerUserHistoryFollowsTheUserIdentityNotItsIndex) {
   f.qos.satisfied = {1};
   f.step(switcher, 8.0);
   EXPECT_FALSE(switcher.mean_rate_mbps(70).has_value());
+}
+
+TEST(ChannelSwitchParams, RefusesANegativeReachHorizonNamingIt) {
+  ChannelSwitchParams p;
+  p.reach_horizon_s = -1.0;
+  try {
+    p.validate();
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("control.switch_reach_horizon_s"), std::string::npos);
+  }
 }
 
 TEST(ChannelSwitchParams, RefusesANonPositiveIntervalNamingIt) {

@@ -78,9 +78,9 @@ UAVCOSIM_REGISTER_CONTROLLER("test_constant_push", ConstantPush);
 TEST(Registry, TheBuiltInControllersComeFirstInTheirOrderThenTheRegisteredOnes) {
   std::vector<std::string> names;
   for (const ControllerInfo* c : registered_controllers()) names.push_back(c->name);
-  ASSERT_GE(names.size(), 5u);
-  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 4),
-            (std::vector<std::string>{"qos", "flocking", "static", "kmeans"}));
+  ASSERT_GE(names.size(), 6u);
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 5),
+            (std::vector<std::string>{"qos", "flocking", "flocking_switching", "static", "kmeans"}));
   EXPECT_NE(std::find(names.begin(), names.end(), "test_constant_push"), names.end());
   EXPECT_TRUE(find_controller("qos")->builtin);
   EXPECT_FALSE(find_controller("test_constant_push")->builtin);
@@ -95,7 +95,7 @@ TEST(Registry, AnUnknownModeIsRefusedNamingTheKnownControllers) {
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("control.mode = \"swarm\""), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("qos, flocking, static, kmeans"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("qos, flocking, flocking_switching, static, kmeans"), std::string::npos) << e.what();
   }
   EXPECT_THROW(params.validate(), std::invalid_argument);
 }

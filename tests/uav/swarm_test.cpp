@@ -192,9 +192,9 @@ TEST(Swarm, FlockingTracksTheCrowdsVelocityBetweenCrowdUpdatesNotBetweenSubsteps
       const SwarmState frozen = swarm.state();
       swarm.advance(0.05);
       if (update < 2) continue;
-      // γ term: −c1·σ1(q − centroid) − k_d·(p − p_crowd), with p_crowd = (1, 0) m/s at every substep.
+      // γ term: −c_γ·σ1(q − centroid) − k_γ·(p − p_crowd), with p_crowd = (1, 0) m/s at every substep.
       const Eigen::Vector2d z = frozen.positions_m.col(0) - users.positions_m.col(0);
-      const Eigen::Vector2d expected = -params.control.c1 * z / std::sqrt(1.0 + z.squaredNorm()) -
+      const Eigen::Vector2d expected = -params.flocking.gamma_position_gain_mps2 * z / std::sqrt(1.0 + z.squaredNorm()) -
                                        params.flocking.gamma_velocity_gain_per_s *
                                            (frozen.velocities_mps.col(0) - Eigen::Vector2d(1.0, 0.0));
       EXPECT_NEAR((swarm.control_terms().incentive.col(0) - expected).norm(), 0.0, 1e-9) << update << " " << sub;

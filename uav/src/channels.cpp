@@ -31,6 +31,7 @@ const char* to_string(SwitchClock clock) { return clock == SwitchClock::per_user
 
 void ChannelSwitchParams::validate() const {
   detail::check_range("control.switch_interval_s", switch_interval_s, 0.0, 1e6, true);
+  detail::check_range("control.switch_reach_horizon_s", reach_horizon_s, 0.0, 1e6);
   detail::check_range("control.switch_improvement_tolerance", improvement_tolerance, 0.0, 1.0);
 }
 
@@ -62,17 +63,27 @@ void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, co
     // The window [t − τ, t); 1e-9 s slack: the clock accumulates dt in floating point.
     while (!h.samples.empty() && h.samples.front().first < now_s - tau_s - 1e-9) {
       h.sum_mbps -= h.samples.front().second;
+      h.time_sum_s -= h.samples.front().first;
       h.samples.pop_front();
     }
     h.has_mean = !h.samples.empty() && now_s - h.first_seen_s + 1e-9 >= tau_s;
     h.mean_mbps = h.has_mean ? h.sum_mbps / static_cast<double>(h.samples.size()) : 0.0;
     const double rate_mbps = qos.rate_mbps[u];
     const int uav = association.serving_uav[u];
-    // C_m ≤ μ_m, up to the rounding of the running sum (a rate that stays put must count as not improved).
-    if (h.has_mean && uav >= 0 && !qos.satisfied[u] && rate_mbps <= h.mean_mbps * (1.0 + 1e-12) + 1e-12)
-      premium_below_[static_cast<std::size_t>(uav)] = 1;
+    if (h.has_mean && uav >= 0 && !qos.satisfied[u]) {
+      // C_m ≤ μ_m, up to the rounding of the running sum (a rate that stays put must count as not improved).
+      bool stalled = rate_mbps <= h.mean_mbps * (1.0 + 1e-12) + 1e-12;
+      if (!stalled && params_.reach_horizon_s > 0.0) {
+        // The reach test: s_m = (C_m − μ_m)/(t − t̄_m) > 0 here, t̄_m < t since every sample is older.
+        const double mean_time_s = h.time_sum_s / static_cast<double>(h.samples.size());
+        const double slope_mbps_per_s = (rate_mbps - h.mean_mbps) / (now_s - mean_time_s);
+        stalled = rate_mbps + params_.reach_horizon_s * slope_mbps_per_s < users.target_rate_mbps[u];
+      }
+      if (stalled) premium_below_[static_cast<std::size_t>(uav)] = 1;
+    }
     h.samples.emplace_back(now_s, rate_mbps);
     h.sum_mbps += rate_mbps;
+    h.time_sum_s += now_s;
     h.seen_update = updates_;
   }
   // Users that left are forgotten: one that comes back starts a new history.

@@ -259,8 +259,28 @@ ControllerInfo flocking_info() {
   info.keys.push_back(bound_number("gamma_velocity_gain_per_s", "1/s",
                                    "Velocity gain of flocking's γ-navigation to the crowd, >= 0.", &SwarmParams::flocking,
                                    &FlockingParams::gamma_velocity_gain_per_s));
+  info.keys.push_back(bound_number("gamma_position_gain_mps2", "m/s²",
+                                   "Position gain c_γ of flocking's γ-navigation to the crowd's centroid (terminal approach speed c_γ/k_γ), >= 0.",
+                                   &SwarmParams::flocking, &FlockingParams::gamma_position_gain_mps2));
+  info.keys.push_back(bound_number("lattice_ratio", "-",
+                                   "κ of flocking's α-lattice: its range is κ·min_separation_m unless control.lattice_range_m is set (Olfati-Saber's 1.2), (1, 1000].",
+                                   &SwarmParams::flocking, &FlockingParams::lattice_ratio));
   info.make = [](const ControllerSetup& s) -> std::unique_ptr<Controller> {
     return std::make_unique<FlockingController>(s.params.control, s.params.flocking);
+  };
+  return info;
+}
+
+// Flocking + Algorithm 1: the composition the paper's h_i is to be measured against.
+ControllerInfo flocking_switching_info() {
+  ControllerInfo info;
+  info.name = "flocking_switching";
+  info.builtin = true;
+  info.description =
+      "The flocking baseline with Algorithm 1's channel switching: flocking's keys (gamma_*, lattice_ratio) and the switch_* keys apply; no QoS term in the motion.";
+  info.make = [](const ControllerSetup& s) -> std::unique_ptr<Controller> {
+    return std::make_unique<ChannelSwitchingController>(
+        std::make_unique<FlockingController>(s.params.control, s.params.flocking), s.params.channel_switching, s.uav_count);
   };
   return info;
 }
@@ -290,7 +310,7 @@ ControllerInfo kmeans_info() {
 }
 
 struct Registry {
-  Registry() : builtin{qos_info(), flocking_info(), static_info(), kmeans_info()} {}
+  Registry() : builtin{qos_info(), flocking_info(), flocking_switching_info(), static_info(), kmeans_info()} {}
   std::mutex mutex;
   std::vector<ControllerInfo> builtin;
   std::vector<std::unique_ptr<ControllerInfo>> added;  // by name; pointers stay valid as more come

@@ -64,7 +64,9 @@ void lattice_and_consensus(const ControlView& view, const ControlParams& control
   const int m = s.size();
   const double eps = control.epsilon;
   // The lattice's interaction range: the communication range r as in the paper, unless set apart.
-  const double lattice_range_m = control.lattice_range_m > 0.0 ? control.lattice_range_m : fleet.comm_range_m;
+  const double lattice_range_m = options.range_m > 0.0            ? options.range_m
+                                 : control.lattice_range_m > 0.0 ? control.lattice_range_m
+                                                                 : fleet.comm_range_m;
   const double r_sigma = sigma_norm(lattice_range_m, eps);
   const double d_sigma = sigma_norm(fleet.min_separation_m, eps);
   const double range_sq = lattice_range_m * lattice_range_m;

@@ -65,6 +65,7 @@ void apply_reading(Reading reading, SwarmParams& params) {
   q.velocity_damping_per_s = paper_qos.velocity_damping_per_s;
   q.seek_speed_mps = paper_qos.seek_speed_mps;
   cs.clock = paper_switching.clock;
+  cs.reach_horizon_s = paper_switching.reach_horizon_s;
   cs.release_idle_channels = paper_switching.release_idle_channels;
   params.fleet.overflow_to_next_uav = FleetParams{}.overflow_to_next_uav;
   if (reading == Reading::paper) return;
@@ -80,6 +81,7 @@ void apply_reading(Reading reading, SwarmParams& params) {
   c.lattice_range_m = 120.0;
   q.seek_speed_mps = 12.0;
   cs.release_idle_channels = true;
+  cs.reach_horizon_s = 10.0;
   params.fleet.overflow_to_next_uav = true;
 }
 

@@ -209,8 +209,10 @@ class SwarmSide {
                             {"premium", converged_.premium.to_json()},
                             {"regular", converged_.regular.to_json()},
                             {"min_uav_separation_m", finite_or_null(converged_.min_separation_m)},
+                            {"mean_min_uav_separation_m", finite_or_null(converged_.mean_min_separation_m())},
                             {"backhaul_connected_frac", converged_.backhaul_connected_frac()}};
     summary["min_uav_separation_m"] = finite_or_null(whole_.min_separation_m);
+    summary["mean_min_uav_separation_m"] = finite_or_null(whole_.mean_min_separation_m());
     summary["backhaul_connected_frac"] = whole_.backhaul_connected_frac();
     summary["mean_distance_flown_m"] = mean_distance_flown_m();
     summary["warnings"] = warnings_;

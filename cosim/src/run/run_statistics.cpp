@@ -43,6 +43,15 @@ void WindowStats::add(const uav::QosMetrics& qos, const SwarmFigures& figures) {
   ++steps;
   connected_steps += figures.backhaul_connected;
   min_separation_m = std::min(min_separation_m, figures.min_uav_separation_m);
+  if (std::isfinite(figures.min_uav_separation_m)) {
+    separation_sum_m += figures.min_uav_separation_m;
+    ++separation_steps;
+  }
+}
+
+double WindowStats::mean_min_separation_m() const {
+  return separation_steps > 0 ? separation_sum_m / static_cast<double>(separation_steps)
+                              : std::numeric_limits<double>::infinity();
 }
 
 double WindowStats::backhaul_connected_frac() const {

@@ -300,7 +300,7 @@ const std::vector<Binding>& bindings() {
     b.push_back(real("control", "a", "m/s²", "φ gain a (attraction) and gain of the over-capacity ramp, > 0, a <= b.", [](Scenario& s) -> double& { return s.swarm.control.a; }));
     b.push_back(real("control", "b", "m/s²", "φ gain b (repulsion), >= a.", [](Scenario& s) -> double& { return s.swarm.control.b; }));
     b.push_back(real("control", "bump_h", "-", "Bump function plateau h of Φ and the velocity consensus, (0, 1).", [](Scenario& s) -> double& { return s.swarm.control.bump_h; }));
-    b.push_back(real("control", "c1", "m/s²", "Repulsion gain of users below target that a UAV does not serve (qos); γ position gain (flocking), >= 0.",
+    b.push_back(real("control", "c1", "m/s²", "Repulsion gain of users below target that a UAV does not serve (qos; flocking's γ has its own gamma_position_gain_mps2), >= 0.",
                      [](Scenario& s) -> double& { return s.swarm.control.c1; }));
     b.push_back(real("control", "separation_barrier_mps2", "m/s²",
                      "k_s of the separation barrier below min_separation_m (our addition; the paper: 0), >= 0.",
@@ -315,6 +315,9 @@ const std::vector<Binding>& bindings() {
                        [](Scenario& s) -> uav::SwitchClock& { return s.swarm.channel_switching.clock; },
                        [](const std::string& t) { return uav::parse_switch_clock(t); },
                        [](uav::SwitchClock c) { return uav::to_string(c); }));
+    b.push_back(real("control", "switch_reach_horizon_s", "s",
+                     "per_user: a premium user below target also counts as stalled when C_m + H·(C_m − μ_m)/(t − t̄_m) < its target, H this horizon (our departure, docs/model.md; the paper: 0 = off), [0, 1e6].",
+                     [](Scenario& s) -> double& { return s.swarm.channel_switching.reach_horizon_s; }));
     b.push_back(real("control", "switch_improvement_tolerance", "-", "per_uav: relative rise of a UAV's premium mean rate that counts as improving, [0, 1].",
                      [](Scenario& s) -> double& { return s.swarm.channel_switching.improvement_tolerance; }));
     b.push_back(flag("control", "release_idle_channels",

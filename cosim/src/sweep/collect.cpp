@@ -94,8 +94,22 @@ const std::vector<MetricDef>& metric_defs() {
                  [](const json& s) { return nullable(s.at("min_uav_separation_m")); }});
     d.push_back({{"converged_min_uav_separation_m", "the same over the converged window [m]"},
                  [](const json& s) { return nullable(s.at("converged").at("min_uav_separation_m")); }});
+    // Runs recorded before these two existed have no value for them (see _n), not a failed collect.
+    d.push_back({{"converged_mean_min_uav_separation_m",
+                  "each step's smallest distance between two alive UAVs, averaged over the converged window [m]"},
+                 [](const json& s) -> std::optional<double> {
+                   const json& c = s.at("converged");
+                   if (!c.contains("mean_min_uav_separation_m")) return std::nullopt;
+                   return nullable(c.at("mean_min_uav_separation_m"));
+                 }});
     d.push_back({{"backhaul_connected_frac", "fraction of steps with a connected UAV backhaul"},
                  [](const json& s) { return s.at("backhaul_connected_frac").get<double>(); }});
+    d.push_back({{"converged_backhaul_connected_frac", "the same over the converged window"},
+                 [](const json& s) -> std::optional<double> {
+                   const json& c = s.at("converged");
+                   if (!c.contains("backhaul_connected_frac")) return std::nullopt;
+                   return c.at("backhaul_connected_frac").get<double>();
+                 }});
     d.push_back({{"channel_switches", "channel switches in the run"},
                  [](const json& s) { return static_cast<double>(s.at("channel_switches").size()); }});
     d.push_back({{"blocked_channel_switches", "switch decisions that found no free channel"},

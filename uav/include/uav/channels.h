@@ -8,6 +8,13 @@
 /// other alive UAV uses. μ_m exists once m has been seen for τ (before that nothing is decided for m);
 /// it is the mean of m's rates sampled in [t − τ, t), unserved steps counting as 0.
 ///
+/// Our departure for the per-user clock (`reach_horizon_s` = H > 0, the robust reading): a premium user
+/// below target also counts as stalled when its present rate of improvement would not bring it to its
+/// target ρ_m within H seconds, C_m + H·s_m < ρ_m, with s_m = (C_m − μ_m)/(t − t̄_m) its rate's slope
+/// since the window's mean sample time t̄_m (exact for a rate rising linearly). A user whose rate creeps
+/// up while damped UAVs converge slowly then triggers the switch that C_m ≤ μ_m alone never would.
+/// H = 0: the paper's condition alone (docs/model.md, "Channel switching").
+///
 /// Our departure (clock = per_uav): a clock per UAV on the mean rate of the premium users it serves; the
 /// UAV switches when that mean has not risen by more than `improvement_tolerance` (relative) for τ while
 /// one of them is below target. The clock restarts at every improvement, every switch, and whenever none
@@ -43,6 +50,8 @@ struct ChannelSwitchParams {
   double switch_interval_s = 5.0;       ///< τ, the window of μ_m (per_user) or the time without improvement
                                         ///< before a switch (per_uav) [s], (0, 1e6].
   SwitchClock clock = SwitchClock::per_user;  ///< The paper's per-user μ_m, or our per-UAV clock.
+  double reach_horizon_s = 0.0;         ///< H of the reach test (per_user): switch also when C_m + H·s_m < ρ_m
+                                        ///< [s], [0, 1e6]; 0 = off (the paper: C_m ≤ μ_m only).
   double improvement_tolerance = 0.01;  ///< per_uav: relative rise of the premium mean rate that counts as
                                         ///< an improvement [-], [0, 1].
   bool release_idle_channels = false;   ///< A private-channel UAV with no premium user for τ returns to 0.
@@ -85,12 +94,14 @@ class ChannelSwitcher {
   struct RateHistory {
     std::deque<std::pair<double, double>> samples;  // (time [s], rate [Mbps]), oldest first
     double sum_mbps = 0.0;
+    double time_sum_s = 0.0;  // sum of the samples' times, for t̄_m
     double first_seen_s = 0.0;
     double mean_mbps = 0.0;   // μ_m over [t − τ, t) at the last decide()
     bool has_mean = false;    // seen for τ
     long seen_update = 0;
   };
-  // Marks the UAVs that serve a premium user below target whose rate has not improved (per_user).
+  // Marks the UAVs that serve a premium user below target whose rate has not improved, or (reach
+  // horizon H > 0) will not reach its target within H at its present rate of improvement (per_user).
   void flag_stalled_per_user(double now_s, const Users& users, const Association& association, const UserQos& qos);
 
   ChannelSwitchParams params_;

@@ -28,14 +28,14 @@ using OptionValue = std::variant<bool, std::int64_t, double, std::string>;
 /// Every field: unit, valid range.
 struct ControlParams {
   std::string mode = "qos";         ///< The controller's registered name (controller_registry.h): "qos" (the
-                                    ///< paper), "flocking" (its baseline), "static", "kmeans", or a user's.
+                                    ///< paper), "flocking" (its baseline), "flocking_switching", "static", "kmeans", or a user's.
   Reading reading = Reading::paper;  ///< The preset the model choices started from (recorded; see
                                      ///< apply_reading in swarm.h). Changing it alone changes nothing.
   double epsilon = 0.1;   ///< ε of the σ-norm [1/m], (0, 1].
   double a = 5.0;         ///< a of φ, also the over-capacity ramp's gain [m/s²], > 0, a ≤ b.
   double b = 5.0;         ///< b of φ [m/s²], ≥ a.
   double bump_h = 0.2;    ///< h of the bump α_h of Φ and g_i [-], (0, 1).
-  double c1 = 6.0;        ///< Repulsion gain of R_i (qos) / γ position gain (flocking) [m/s²], ≥ 0.
+  double c1 = 6.0;        ///< Repulsion gain of R_i (qos) [m/s²], ≥ 0.
   double separation_barrier_mps2 = 0.0;  ///< k_s of the lattice's barrier below d [m/s²], ≥ 0; 0 = none
                                          ///< (the paper's lattice alone).
   double lattice_range_m = 0.0;  ///< r of N_i, α_h and g_i [m], [0, 1e5]; 0 = the communication range

@@ -48,6 +48,8 @@ const char* to_string(OverCapacityReading reading);
 struct LatticeOptions {
   bool over_capacity = false;  ///< Add o(e) (qos); flocking has none.
   OverCapacityReading over_capacity_reading = OverCapacityReading::own_equation;
+  double range_m = 0.0;  ///< The lattice range r [m] when > 0, over control.lattice_range_m and the
+                         ///< communication range (flocking's κ·d); 0 = from those.
 };
 
 /// Writes f_i into out.lattice and g_i into out.consensus for every alive UAV of `view`.

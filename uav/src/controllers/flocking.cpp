@@ -10,6 +10,8 @@ namespace uav {
 
 void FlockingParams::validate() const {
   detail::check_range("control.gamma_velocity_gain_per_s", gamma_velocity_gain_per_s, 0.0, 1e6);
+  detail::check_range("control.gamma_position_gain_mps2", gamma_position_gain_mps2, 0.0, 1e6);
+  detail::check_range("control.lattice_ratio", lattice_ratio, 1.0, 1e3, true);
 }
 
 // The crowd's velocity (the γ reference) from the centroid's motion between crowd updates: with several
@@ -25,7 +27,9 @@ void FlockingController::update_crowd_velocity(const ControlView& view) {
 
 void FlockingController::control(const ControlView& view, ControlTerms& out) {
   update_crowd_velocity(view);
-  lattice_and_consensus(view, control_, {/*over_capacity=*/false}, out);
+  LatticeOptions lattice;  // no over-capacity ramp; Olfati-Saber's range unless lattice_range_m sets one
+  if (control_.lattice_range_m <= 0.0) lattice.range_m = flocking_.lattice_ratio * view.fleet.min_separation_m;
+  lattice_and_consensus(view, control_, lattice, out);
   // Olfati-Saber's γ-agent: navigation to the users' centroid moving at the crowd's velocity.
   const SwarmState& s = view.state;
   const double k_gamma = flocking_.gamma_velocity_gain_per_s;
@@ -37,7 +41,7 @@ void FlockingController::control(const ControlView& view, ControlTerms& out) {
     for (int i = 0; i < s.size(); ++i) {
       if (!s.alive[static_cast<std::size_t>(i)]) continue;
       const Eigen::Vector2d z = s.positions_m.col(i) - centroid;
-      out.incentive.col(i) = -control_.c1 * z / std::sqrt(1.0 + z.squaredNorm()) -
+      out.incentive.col(i) = -flocking_.gamma_position_gain_mps2 * z / std::sqrt(1.0 + z.squaredNorm()) -
                              k_gamma * (s.velocities_mps.col(i) - crowd_velocity_mps_);
     }
   }
