@@ -66,7 +66,8 @@ DEPARTURES = [
     ("control.lattice_range_m", "120.0", "0.0"),
     ("control.seek_speed_mps", "12.0", "0.0"),
     ("control.release_idle_channels", "true", "false"),
-    ("control.switch_reach_horizon_s", "10.0", "0.0"),
+    ("control.switch_reach_horizon_s", "30.0", "0.0"),
+    ("control.switch_keeps_regular_coverage", "true", "false"),
     ("uav.overflow_to_next_uav", "true", "false"),
 ]
 

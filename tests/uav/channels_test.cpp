@@ -17,7 +17,7 @@ struct Fixture {
   Association association;
   UserQos qos;
   std::vector<ChannelSwitch> step(ChannelSwitcher& switcher, double now_s, int channels_available = 4) {
-    const auto switches = switcher.decide(now_s, users, association, qos, channels_available, state);
+    const auto switches = switcher.decide(now_s, users, association, qos, channels_available, state, FleetParams{});
     apply_switches(switches, state);
     return switches;
   }
@@ -209,6 +209,53 @@ TEST(ChannelSwitcher, ReachTestKeepsThePapersStallCondition) {
   ChannelSwitcher switcher(3, params);
   for (double t = 0.0; t < 5.0 - 1e-6; t += 0.1) EXPECT_TRUE(f.step(switcher, t).empty());
   EXPECT_EQ(f.step(switcher, 5.0).size(), 1u);
+}
+
+// keep_regular_coverage: UAV 0 serves a stalled premium user and a regular user; UAV 1 is 400 m away on
+// channel 0, out of the regular user's reach (r² − H² = 300² − 100²: 283 m), UAV 2 at 150 m within it.
+TEST(ChannelSwitcher, CoverageGuardHoldsASwitchThatWouldLeaveAServedRegularUserWithNoChannelZeroUav) {
+  for (const bool guard : {false, true}) {
+    Fixture f;
+    f.state = make_state({{0, 0}, {400, 0}, {150, 0}});
+    f.association.serving_uav = {0, 0};
+    f.state.channels[2] = 3;  // the UAV within reach is on a private channel: no cover
+    ChannelSwitchParams params;
+    params.keep_regular_coverage = guard;
+    ChannelSwitcher switcher(3, params);
+    std::size_t switches = 0;
+    for (double t = 0.0; t <= 6.0 + 1e-9; t += 0.1) switches += f.step(switcher, t).size();
+    EXPECT_EQ(switches, guard ? 0u : 1u) << "guard " << guard;
+  }
+}
+
+TEST(ChannelSwitcher, CoverageGuardLetsTheUavSwitchWhenAnotherChannelZeroUavCoversItsRegularUsers) {
+  Fixture f;
+  f.state = make_state({{0, 0}, {400, 0}, {150, 0}});  // UAV 2, on channel 0, is 150 m from the user
+  f.association.serving_uav = {0, 0};
+  ChannelSwitchParams params;
+  params.keep_regular_coverage = true;
+  ChannelSwitcher switcher(3, params);
+  for (double t = 0.0; t < 5.0 - 1e-6; t += 0.1) EXPECT_TRUE(f.step(switcher, t).empty());
+  EXPECT_EQ(f.step(switcher, 5.0).size(), 1u);
+}
+
+// Two UAVs decide at the same step: the first to switch takes the cover the second would have relied on.
+TEST(ChannelSwitcher, CoverageGuardCountsTheSwitchesDecidedEarlierInTheSameStep) {
+  Fixture f;
+  f.users = make_users({{0, 0, P, 100}, {100, 0, P, 100}, {50, 0, R, 10}});
+  f.state = make_state({{0, 0}, {100, 0}});
+  f.association.serving_uav = {0, 1, 1};
+  f.qos.rate_mbps = {50.0, 50.0, 20.0};
+  f.qos.sinr_db = {0.0, 0.0, 0.0};
+  f.qos.satisfied = {0, 0, 1};
+  ChannelSwitchParams params;
+  params.keep_regular_coverage = true;
+  ChannelSwitcher switcher(2, params);
+  for (double t = 0.0; t < 5.0 - 1e-6; t += 0.1) f.step(switcher, t);
+  const auto switches = f.step(switcher, 5.0);
+  ASSERT_EQ(switches.size(), 1u);
+  EXPECT_EQ(switches[0].uav, 0);  // UAV 0 serves no regular user; UAV 1 keeps channel 0 for the one it serves
+  EXPECT_EQ(f.state.channels, (std::vector<int>{1, 0}));
 }
 
 TEST(ChannelSwitcher, PerUserHistoryFollowsTheUserIdentityNotItsIndex) {

@@ -282,7 +282,7 @@ TEST(ChannelSwitchingController, AddsExactlyAlgorithm1sDecisionsToAnyController)
     const ControlView view{t, t, users, state, association, qos, params.fleet, params.dynamics, params.radio, 1};
     std::vector<ChannelSwitch> from_wrapped;
     wrapped.choose_channels(view, from_wrapped);
-    const std::vector<ChannelSwitch> from_bare = bare.decide(t, users, association, qos, 2, state);
+    const std::vector<ChannelSwitch> from_bare = bare.decide(t, users, association, qos, 2, state, FleetParams{});
     ASSERT_EQ(from_wrapped.size(), from_bare.size()) << t;
     for (std::size_t k = 0; k < from_bare.size(); ++k) {
       EXPECT_EQ(from_wrapped[k].uav, from_bare[k].uav);

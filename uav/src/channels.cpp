@@ -90,12 +90,32 @@ void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, co
   std::erase_if(histories_, [this](const auto& entry) { return entry.second.seen_update != updates_; });
 }
 
+bool ChannelSwitcher::regular_users_covered_without(int uav, const Users& users, const Association& association,
+                                                    const SwarmState& state, const std::vector<int>& channel_after,
+                                                    const FleetParams& fleet) {
+  // In range: 3-D distance ≤ r at altitude H, as association.h's test.
+  const double reach_sq_m2 = fleet.comm_range_m * fleet.comm_range_m - fleet.altitude_m * fleet.altitude_m;
+  for (int k = 0; k < users.size(); ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    if (association.serving_uav[u] != uav || users.classes[u] != UserClass::regular) continue;
+    bool covered = false;
+    for (int j = 0; j < state.size() && !covered; ++j) {
+      const auto v = static_cast<std::size_t>(j);
+      covered = j != uav && state.alive[v] && channel_after[v] == 0 &&
+                (state.positions_m.col(j) - users.positions_m.col(k)).squaredNorm() <= reach_sq_m2;
+    }
+    if (!covered) return false;
+  }
+  return true;
+}
+
 void apply_switches(const std::vector<ChannelSwitch>& switches, SwarmState& state) {
   for (const ChannelSwitch& cs : switches) state.channels.at(static_cast<std::size_t>(cs.uav)) = cs.to_channel;
 }
 
 std::vector<ChannelSwitch> ChannelSwitcher::decide(double now_s, const Users& users, const Association& association,
-                                                   const UserQos& qos, int channels_available, const SwarmState& state) {
+                                                   const UserQos& qos, int channels_available, const SwarmState& state,
+                                                   const FleetParams& fleet) {
   const int m = state.size();
   const int n = users.size();
   premium_sum_mbps_.assign(static_cast<std::size_t>(m), 0.0);
@@ -117,6 +137,16 @@ std::vector<ChannelSwitch> ChannelSwitcher::decide(double now_s, const Users& us
     if (state.alive[static_cast<std::size_t>(i)]) used[static_cast<std::size_t>(state.channels[static_cast<std::size_t>(i)])] = 1;
 
   std::vector<ChannelSwitch> switches;
+  std::vector<int> channel_after = state.channels;  // with the decisions taken so far this step
+  auto take = [&](int i, int from, int to) {
+    switches.push_back({i, from, to, now_s});
+    channel_after[static_cast<std::size_t>(i)] = to;
+  };
+  // keep_regular_coverage: a switch that would strand a served regular user is held until the next step.
+  auto held = [&](int i) {
+    return params_.keep_regular_coverage &&
+           !regular_users_covered_without(i, users, association, state, channel_after, fleet);
+  };
   for (int i = 0; i < m; ++i) {
     const auto u = static_cast<std::size_t>(i);
     if (!state.alive[u]) continue;
@@ -134,12 +164,12 @@ std::vector<ChannelSwitch> ChannelSwitcher::decide(double now_s, const Users& us
       if (now_s - reference_time_s_[u] + 1e-9 < params_.switch_interval_s) continue;
       restart();
       used[static_cast<std::size_t>(state.channels[u])] = 0;
-      switches.push_back({i, state.channels[u], 0, now_s});
+      take(i, state.channels[u], 0);
       continue;
     }
     if (per_user) {
       restart();  // keeps the release clock of a UAV that switches now
-      if (!premium_below_[u]) continue;
+      if (!premium_below_[u] || held(i)) continue;
       const int free_channel = lowest_free_channel(used);
       if (free_channel < 0) {
         if (std::isnan(last_blocked_s_[u]) || now_s - last_blocked_s_[u] + 1e-9 >= params_.switch_interval_s) {
@@ -149,7 +179,7 @@ std::vector<ChannelSwitch> ChannelSwitcher::decide(double now_s, const Users& us
         continue;
       }
       used[static_cast<std::size_t>(free_channel)] = 1;
-      switches.push_back({i, 0, free_channel, now_s});
+      take(i, 0, free_channel);
       continue;
     }
     if (!premium_below_[u] || std::isnan(reference_time_s_[u])) {
@@ -161,7 +191,7 @@ std::vector<ChannelSwitch> ChannelSwitcher::decide(double now_s, const Users& us
       continue;
     }
     // 1e-9 s slack: the clock accumulates dt in floating point.
-    if (now_s - reference_time_s_[u] + 1e-9 < params_.switch_interval_s) continue;
+    if (now_s - reference_time_s_[u] + 1e-9 < params_.switch_interval_s || held(i)) continue;
     const int free_channel = lowest_free_channel(used);
     restart();
     if (free_channel < 0) {
@@ -169,7 +199,7 @@ std::vector<ChannelSwitch> ChannelSwitcher::decide(double now_s, const Users& us
       continue;
     }
     used[static_cast<std::size_t>(free_channel)] = 1;
-    switches.push_back({i, 0, free_channel, now_s});
+    take(i, 0, free_channel);
   }
   return switches;
 }

@@ -66,6 +66,7 @@ void apply_reading(Reading reading, SwarmParams& params) {
   q.seek_speed_mps = paper_qos.seek_speed_mps;
   cs.clock = paper_switching.clock;
   cs.reach_horizon_s = paper_switching.reach_horizon_s;
+  cs.keep_regular_coverage = paper_switching.keep_regular_coverage;
   cs.release_idle_channels = paper_switching.release_idle_channels;
   params.fleet.overflow_to_next_uav = FleetParams{}.overflow_to_next_uav;
   if (reading == Reading::paper) return;
@@ -81,7 +82,8 @@ void apply_reading(Reading reading, SwarmParams& params) {
   c.lattice_range_m = 120.0;
   q.seek_speed_mps = 12.0;
   cs.release_idle_channels = true;
-  cs.reach_horizon_s = 10.0;
+  cs.reach_horizon_s = 30.0;
+  cs.keep_regular_coverage = true;
   params.fleet.overflow_to_next_uav = true;
 }
 

@@ -320,6 +320,9 @@ const std::vector<Binding>& bindings() {
                      [](Scenario& s) -> double& { return s.swarm.channel_switching.reach_horizon_s; }));
     b.push_back(real("control", "switch_improvement_tolerance", "-", "per_uav: relative rise of a UAV's premium mean rate that counts as improving, [0, 1].",
                      [](Scenario& s) -> double& { return s.swarm.channel_switching.improvement_tolerance; }));
+    b.push_back(flag("control", "switch_keeps_regular_coverage",
+                     "Hold a switch that would leave a regular user the UAV serves with no other channel-0 UAV within range (our guard; the paper: false).",
+                     [](Scenario& s) -> bool& { return s.swarm.channel_switching.keep_regular_coverage; }));
     b.push_back(flag("control", "release_idle_channels",
                      "A UAV on a private channel that has served no premium user for switch_interval_s returns to channel 0 (our option; the paper keeps it there: false).",
                      [](Scenario& s) -> bool& { return s.swarm.channel_switching.release_idle_channels; }));

@@ -20,6 +20,11 @@
 /// one of them is below target. The clock restarts at every improvement, every switch, and whenever none
 /// of its premium users is below target, so τ is also the cool-down between decisions.
 ///
+/// Our guard (`keep_regular_coverage`, the robust reading): a UAV on channel 0 does not leave it while a
+/// regular user it serves has no other alive channel-0 UAV within range (after this step's decisions of
+/// the UAVs before it), since regular users may use channel 0 only and would be left with no UAV at all.
+/// The decision is held, not blocked: it is taken again at the next step.
+///
 /// Either way, from then on the UAV serves premium users only (association.h: regular users use channel
 /// 0 only). A UAV already on a private channel has no co-channel interference left to escape and does
 /// not switch again. With no free channel nothing happens, counted in `blocked` (at most once per UAV per
@@ -55,6 +60,8 @@ struct ChannelSwitchParams {
   double improvement_tolerance = 0.01;  ///< per_uav: relative rise of the premium mean rate that counts as
                                         ///< an improvement [-], [0, 1].
   bool release_idle_channels = false;   ///< A private-channel UAV with no premium user for τ returns to 0.
+  bool keep_regular_coverage = false;   ///< Hold a switch that would leave a served regular user with no
+                                        ///< channel-0 UAV within range (our guard; the paper: false).
   /// Throws std::invalid_argument naming the field ("control.switch_interval_s", …).
   void validate() const;
 };
@@ -78,9 +85,11 @@ class ChannelSwitcher {
 
   /// Decides the switches at time `now_s` from this step's association and rates (usually none).
   /// The state is not changed: apply them with apply_switches() when the step moves on, so the state
-  /// of time t stays the one its rates were computed from.
+  /// of time t stays the one its rates were computed from. `fleet` gives the range of the
+  /// keep_regular_coverage guard.
   std::vector<ChannelSwitch> decide(double now_s, const Users& users, const Association& association,
-                                    const UserQos& qos, int channels_available, const SwarmState& state);
+                                    const UserQos& qos, int channels_available, const SwarmState& state,
+                                    const FleetParams& fleet);
 
   /// Switch attempts that found no free channel.
   [[nodiscard]] long blocked() const { return blocked_; }
@@ -103,6 +112,11 @@ class ChannelSwitcher {
   // Marks the UAVs that serve a premium user below target whose rate has not improved, or (reach
   // horizon H > 0) will not reach its target within H at its present rate of improvement (per_user).
   void flag_stalled_per_user(double now_s, const Users& users, const Association& association, const UserQos& qos);
+  // keep_regular_coverage: whether every regular user UAV `uav` serves has another alive UAV on channel 0
+  // (channel_after: the channels once this step's decisions so far apply) within range.
+  [[nodiscard]] static bool regular_users_covered_without(int uav, const Users& users, const Association& association,
+                                                          const SwarmState& state, const std::vector<int>& channel_after,
+                                                          const FleetParams& fleet);
 
   ChannelSwitchParams params_;
   std::unordered_map<std::uint64_t, RateHistory> histories_;

@@ -28,7 +28,7 @@ namespace uav {
 /// Flocking's own parameters (flat keys of [control]). Every field: unit, valid range.
 struct FlockingParams {
   double gamma_velocity_gain_per_s = 1.0;  ///< k_γ, velocity gain of the γ-navigation [1/s], [0, 1e6].
-  double gamma_position_gain_mps2 = 2.0;   ///< c_γ, position gain of the γ-navigation [m/s²], [0, 1e6]
+  double gamma_position_gain_mps2 = 1.5;   ///< c_γ, position gain of the γ-navigation [m/s²], [0, 1e6]
                                            ///< (the terminal speed toward the centroid is c_γ/k_γ).
   double lattice_ratio = 1.2;              ///< κ: the lattice range r_α = κ·d when control.lattice_range_m is 0
                                            ///< [-], (1, 1e3]; Olfati-Saber's 1.2.
