@@ -41,6 +41,14 @@ VERDICT_COLUMNS = [
     ("backhaul connected", "converged_backhaul_connected_frac", 2),
 ]
 
+STARVE_COLUMNS = [
+    ("P satisfied", "converged_premium_satisfied_frac", 2),
+    ("R served", "converged_regular_served_frac", 2),
+    ("R satisfied", "converged_regular_satisfied_frac", 2),
+    ("R mean rate [Mbps]", "converged_regular_mean_rate_mbps", 2),
+    ("switches", "channel_switches", 1),
+]
+
 FIG5_COLUMNS = [
     ("P served", "converged_premium_served_frac", 2),
     ("P mean rate [Mbps]", "converged_premium_mean_rate_mbps", 1),
@@ -120,6 +128,23 @@ def make_tables(out_root):
 
     tables["gathering"] = lambda: verdict_table(read_sweep(out_root, "gathering"), "layout", layout)
     tables["gathering-walking"] = lambda: verdict_table(read_sweep(out_root, "gathering-walking"), "layout", layout)
+    def variant(r):  # the starve sweep's four variants
+        if r["control.mode"] == "static":
+            return "static"
+        if r["radio.channels"] == "1":
+            return "robust, K = 1 (no private channel)"
+        if float(r["control.switch_interval_s"]) > 1e5:
+            return "robust, K = 8, switching never fires"
+        return "robust, K = 8"
+
+    def starve_table():
+        rows = read_sweep(out_root, "starve")
+        header = ["walkers", "variant"] + [c[0] for c in STARVE_COLUMNS] + ["seeds"]
+        body = [[size(r), variant(r)] + [cell(r, m, d) for _, m, d in STARVE_COLUMNS] +
+                [f"{r['runs_complete']}/{r['runs_planned']}"] for r in rows]
+        return table(header, body)
+
+    tables["starve"] = starve_table
     tables["fig5"] = lambda: fig5_table(read_sweep(out_root, "fig5"))
     tables["fig5-walking"] = lambda: fig5_table(read_sweep(out_root, "fig5-walking"))
     return tables

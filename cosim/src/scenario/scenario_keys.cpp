@@ -288,7 +288,7 @@ const std::vector<Binding>& bindings() {
                      [](Scenario& s) -> double& { return s.qos.regular_target_mbps; }));
     // [control]
     b.push_back({{"control", "mode", "-", "",
-                  "The controller that flies the swarm, by its registered name: \"qos\" (the paper), \"flocking\" (Olfati-Saber toward the users' centroid, no QoS term, no channel switching), \"static\", \"kmeans\" (the centralised reference, docs/model.md), or a user's (docs/controllers.md). Each controller's own keys follow."},
+                  "The controller that flies the swarm, by its registered name: \"qos\" (the paper), \"flocking\" (Olfati-Saber toward the users' centroid, no QoS term, no channel switching), \"flocking_switching\" (the same with Algorithm 1's channel switching), \"static\", \"kmeans\" (the centralised reference, docs/model.md), or a user's (docs/controllers.md). Each controller's own keys follow."},
                  [](Scenario& s, const toml::node& n, const std::string& w) { s.swarm.control.mode = read_text(n, w, "control", "mode"); },
                  [](const Scenario& s) { return json(s.swarm.control.mode); }});
     b.push_back(choice("control", "reading",
