@@ -163,6 +163,21 @@ def final_uavs(out):
             if r["time_s"] == last and r["alive"] == "1"]
 
 
+def mean_speed_mps(out, from_time_s):
+    """The alive UAVs' mean horizontal speed over uavs.csv's rows from `from_time_s` on [m/s]."""
+    speeds = [(float(r["vx_mps"]) ** 2 + float(r["vy_mps"]) ** 2) ** 0.5
+              for r in csv.DictReader(open(os.path.join(out, "uavs.csv")))
+              if float(r["time_s"]) >= from_time_s and r["alive"] == "1"]
+    return statistics.mean(speeds) if speeds else 0.0
+
+
+# The first experiment's "near target": both classes' converged fulfilment, the mean of min(C/ρ, 1) over
+# the class's users and the last 50 s, at least this; "settled": the UAVs' mean speed in that window below
+# SETTLED_MPS (a formation that holds still, not one that oscillates through the targets).
+NEAR_TARGET_FULFILMENT = 0.9
+SETTLED_MPS = 0.5
+
+
 def first(a):
     """The first experiment (2 premium users 40 m apart, 1 regular 250 m away, 2 UAVs, 150 s) from random
     starts in the scenario's box, fixed and walking, under Table 1 and the thermal-noise reading."""
@@ -179,10 +194,13 @@ def first(a):
         lines = [f"From `scripts/reading-study.py first --seeds {a.seeds}` (mean ± sd over seeds 1..{a.seeds}: "
                  "seed r draws both UAV starts uniformly in the scenario's `initial_box_m`, 500 m × 250 m around "
                  "the users, and the walking speeds; P = the two premium users, R = the regular one; converged "
-                 "= the last 50 s; separation and channels at t = 150 s):", "",
+                 "= the last 50 s; separation and channels at t = 150 s; near target = both classes' converged "
+                 f"fulfilment, the mean of min(C/ρ, 1), at least {NEAR_TARGET_FULFILMENT}; settled = the UAVs' mean "
+                 f"speed over the last 50 s below {SETTLED_MPS} m/s, fixed users only: walking UAVs follow their crowd):", "",
                  "| case | controller | P satisfied | R satisfied | P mean rate [Mbps] | R mean rate [Mbps] "
-                 "| separation at the end [m] | seeds ending on two channels | flown per UAV [m] |",
-                 "|---|---|---|---|---|---|---|---|---|"]
+                 "| separation at the end [m] | seeds ending on two channels | flown per UAV [m] "
+                 "| seeds near target | of them settled |",
+                 "|---|---|---|---|---|---|---|---|---|---|---|"]
         for name, scenario, sets in FIRST_CASES:
             for variant, _ in FIRST_VARIANTS:
                 runs = [jobs[(name, variant, seed)] for seed in seeds]
@@ -190,13 +208,17 @@ def first(a):
                 ends = [final_uavs(out) for out, _ in runs]
                 separation = [((u[0][0] - u[1][0]) ** 2 + (u[0][1] - u[1][1]) ** 2) ** 0.5 for u in ends]
                 two_channels = sum(1 for u in ends if len({c for _, _, c in u}) == 2)
+                near = [(out, r) for (out, _), r in zip(runs, summaries)
+                        if min(r["converged"][c]["fulfilment"] for c in ("premium", "regular")) >= NEAR_TARGET_FULFILMENT]
+                settled = sum(1 for out, r in near if mean_speed_mps(out, r["converged"]["from_time_s"]) < SETTLED_MPS)
                 conv = lambda cls, key: [r["converged"][cls][key] for r in summaries]
                 lines.append(
                     f"| {name} | {variant} | {cell(conv('premium', 'satisfied_frac'), '{:.2f}')} "
                     f"| {cell(conv('regular', 'satisfied_frac'), '{:.2f}')} "
                     f"| {cell(conv('premium', 'mean_rate_mbps'), '{:.0f}')} "
                     f"| {cell(conv('regular', 'mean_rate_mbps'), '{:.0f}')} | {cell(separation, '{:.0f}')} "
-                    f"| {two_channels} of {len(ends)} | {cell([r['mean_distance_flown_m'] for r in summaries], '{:.0f}')} |")
+                    f"| {two_channels} of {len(ends)} | {cell([r['mean_distance_flown_m'] for r in summaries], '{:.0f}')} "
+                    f"| {len(near)} of {len(ends)} | {'–' if 'walking' in scenario else f'{settled} of {len(near)}'} |")
     return {"first": "\n".join(lines)}
 
 TIMELINE_CASES = [

@@ -215,9 +215,14 @@ TEST(GuiRun, NoDisplayFailsAtOnceSayingHowToGetOne) {
 TEST(GuiRun, SumoGuiDyingMidRunFailsTheRunWithAClearErrorAndAFailedSummary) {
   SKIP_WITHOUT_GUI_TOOLS();
   const auto out = fresh_dir("gui-killed");
-  // Stands in for sumo-gui (UAVCOSIM_SUMO_GUI): starts it, kills it after 3 s, then itself.
+  // Stands in for sumo-gui (UAVCOSIM_SUMO_GUI): starts it, kills it 2 s after the run has begun (its
+  // outputs exist only once sumo-gui has accepted the connection: on a loaded machine a fixed delay from
+  // the start could kill it before), then itself.
+  const fs::path partial = out / "run" / "timeseries.csv.partial";
   const fs::path wrapper = write_file(out, "dying-sumo-gui.sh",
-                                      "#!/bin/sh\nsumo-gui \"$@\" &\npid=$!\nsleep 3\nkill -9 \"$pid\"\nwait \"$pid\"\nkill -9 $$\n");
+                                      "#!/bin/sh\nsumo-gui \"$@\" &\npid=$!\n"
+                                      "while [ ! -e '" + partial.string() + "' ] && kill -0 \"$pid\" 2>/dev/null; do sleep 0.1; done\n"
+                                      "sleep 2\nkill -9 \"$pid\"\nwait \"$pid\"\nkill -9 $$\n");
   fs::permissions(wrapper, fs::perms::owner_all);
   // --gui-delay 300: 20 s of walk take 6 s in the GUI, so it dies mid-run.
   const CommandResult r = under_xvfb("env UAVCOSIM_SUMO_GUI='" + wrapper.string() + "' " + uavcosim_command() + " run '" +

@@ -379,12 +379,15 @@ TEST(SweepFiles, EveryShippedSweepPlansAndEachOfItsPointsLoads) {
                                                             {"rectangle-speed.sweep.toml", 60},
                                                             {"mobility.sweep.toml", 150},
                                                             {"reading-channels.sweep.toml", 50},
-                                                            {"speed.sweep.toml", 125},
-                                                            {"size.sweep.toml", 125},
-                                                            {"share.sweep.toml", 75},
-                                                            {"turn.sweep.toml", 25},
-                                                            {"split.sweep.toml", 25},
-                                                            {"city.sweep.toml", 25}};
+                                                            {"speed.sweep.toml", 150},
+                                                            {"size.sweep.toml", 150},
+                                                            {"share.sweep.toml", 90},
+                                                            {"turn.sweep.toml", 30},
+                                                            {"split.sweep.toml", 30},
+                                                            {"city.sweep.toml", 30},
+                                                            {"gathering.sweep.toml", 120},
+                                                            {"gathering-walking.sweep.toml", 120},
+                                                            {"starve.sweep.toml", 40}};
   std::size_t found = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(testing::source_dir() / "routes")) {
     const std::string name = entry.path().filename().string();
