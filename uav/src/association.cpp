@@ -1,9 +1,11 @@
 #include "uav/association.h"
 
 #include "parallel.h"
+#include "uav/spatial_grid.h"
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -25,8 +27,8 @@ bool served_before(const Users& users, const std::vector<double>& nearest_sq_m2,
 }
 
 // The users a full nearest UAV left out, premium first, then nearest first, then by index, each take the
-// nearest other eligible alive UAV within range that still has room. O(left out × UAVs): only users at
-// a full UAV pay it.
+// nearest other eligible alive UAV within range that still has room. A spatial grid keeps
+// it to the UAVs near each; it stays sequential, since each user's choice depends on who came before.
 void overflow_to_next(const Users& users, const SwarmState& state, double range_sq_m2, int capacity, Association& out) {
   std::vector<int> left_out;
   for (int k = 0; k < users.size(); ++k) {
@@ -35,40 +37,43 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   }
   std::sort(left_out.begin(), left_out.end(),
             [&](int lhs, int rhs) { return served_before(users, out.nearest_sq_m2, lhs, rhs); });
-  // The alive UAVs with room, packed (index, x, y, default channel); a UAV leaves the list when it fills.
-  struct Room {
-    int index;
-    double x, y;
-    bool default_channel;
-  };
-  std::vector<Room> room;
+  // The alive UAVs with room, in a spatial grid; a UAV leaves the candidates (`full`) when it fills.
+  std::vector<int> index;
+  std::vector<double> xs, ys;
   for (int i = 0; i < state.size(); ++i) {
     const auto v = static_cast<std::size_t>(i);
-    if (state.alive[v] && out.served[v] < capacity)
-      room.push_back({i, state.positions_m(0, i), state.positions_m(1, i), state.channels[v] == 0});
+    if (!state.alive[v] || out.served[v] >= capacity) continue;
+    index.push_back(i);
+    xs.push_back(state.positions_m(0, i));
+    ys.push_back(state.positions_m(1, i));
   }
+  if (index.empty()) return;
+  SpatialGrid grid;
+  grid.build(xs, ys, index, std::sqrt(std::max(range_sq_m2, 1.0)));
+  std::vector<std::uint8_t> full(static_cast<std::size_t>(state.size()), 0);
+  auto rooms = static_cast<int>(index.size());
   for (int k : left_out) {
-    if (room.empty()) break;
+    if (rooms == 0) break;
     const auto u = static_cast<std::size_t>(k);
     const bool premium = users.classes[u] == UserClass::premium;
-    const double x = users.positions_m(0, k), y = users.positions_m(1, k);
-    std::size_t best_r = room.size();
-    double best = range_sq_m2;
-    for (std::size_t r = 0; r < room.size(); ++r) {
-      if (!premium && !room[r].default_channel) continue;
-      const double dx = room[r].x - x, dy = room[r].y - y;
-      const double d2 = dx * dx + dy * dy;
-      // ≤ the range; strictly nearer than the best so far, so ties go to the lower UAV index.
-      if (d2 < best || (d2 == best && best_r == room.size())) {
-        best = d2;
-        best_r = r;
-      }
-    }
-    if (best_r == room.size()) continue;
-    const int uav = room[best_r].index;
+    // The nearest UAV with room and of an eligible channel within range (≤ the range; equal distances
+    // go to the lower UAV index), as a scan of every such UAV in index order gives.
+    double best = 0.0;
+    const int slot = grid.nearest(
+        users.positions_m(0, k), users.positions_m(1, k),
+        [&](int s) {
+          const auto i = static_cast<std::size_t>(grid.ids()[static_cast<std::size_t>(s)]);
+          return !full[i] && (premium || state.channels[i] == 0);
+        },
+        best, range_sq_m2);
+    if (slot < 0) continue;
+    const int uav = grid.ids()[static_cast<std::size_t>(slot)];
     out.serving_uav[u] = uav;
     --out.unserved_over_capacity;
-    if (++out.served[static_cast<std::size_t>(uav)] >= capacity) room.erase(room.begin() + static_cast<std::ptrdiff_t>(best_r));
+    if (++out.served[static_cast<std::size_t>(uav)] >= capacity) {
+      full[static_cast<std::size_t>(uav)] = 1;
+      --rooms;
+    }
   }
 }
 
@@ -91,8 +96,9 @@ void associate(const Users& users, const SwarmState& state, const FleetParams& f
   out.unserved_out_of_range = 0;
   out.unserved_over_capacity = 0;
 
-  // Alive UAVs packed contiguously, once for premium users (every channel) and once for regular
-  // users (channel 0 only), so the inner loop is a branch-free scan over two arrays.
+  // Alive UAVs, once for premium users (every channel) and once for regular users (channel 0 only),
+  // each in a spatial grid (spatial_grid.h): a user's nearest eligible UAV is found among the few
+  // cells around it, exactly the one a scan of every UAV finds (least distance, ties to the lower index).
   struct Packed {
     std::vector<int> index;
     std::vector<double> x, y;
@@ -109,26 +115,22 @@ void associate(const Users& users, const SwarmState& state, const FleetParams& f
   }
   // In range: D² = d² + H² ≤ r²  ⇔  d² ≤ r² − H².
   const double range_sq_m2 = fleet.comm_range_m * fleet.comm_range_m - fleet.altitude_m * fleet.altitude_m;
+  const double cell_m = std::sqrt(std::max(range_sq_m2, 1.0));
+  SpatialGrid any_grid, default_grid;
+  any_grid.build(any_channel.x, any_channel.y, any_channel.index, cell_m);
+  default_grid.build(default_channel.x, default_channel.y, default_channel.index, cell_m);
 
   detail::for_each_chunk(n, threads, [&](int, int begin, int end) {
     for (int k = begin; k < end; ++k) {
-      const Packed& eligible =
-          users.classes[static_cast<std::size_t>(k)] == UserClass::premium ? any_channel : default_channel;
-      const double x = users.positions_m(0, k);
-      const double y = users.positions_m(1, k);
+      const bool premium = users.classes[static_cast<std::size_t>(k)] == UserClass::premium;
+      const SpatialGrid& grid = premium ? any_grid : default_grid;
+      if (grid.size() == 0) continue;
       double best = inf;
-      std::size_t best_a = 0;
-      const std::size_t count = eligible.x.size();
-      for (std::size_t a = 0; a < count; ++a) {
-        const double dx = eligible.x[a] - x;
-        const double dy = eligible.y[a] - y;
-        const double d2 = dx * dx + dy * dy;
-        const bool nearer = d2 < best;  // strict: ties go to the lower UAV index
-        best = nearer ? d2 : best;
-        best_a = nearer ? a : best_a;
-      }
-      if (count == 0) continue;
-      out.nearest_uav[static_cast<std::size_t>(k)] = eligible.index[best_a];
+      const int slot = grid.nearest(users.positions_m(0, k), users.positions_m(1, k), [](int) { return true; }, best);
+      // No finite distance (a non-finite position): the first eligible UAV, at +inf, as a full scan gives.
+      const int uav = slot >= 0 ? grid.ids()[static_cast<std::size_t>(slot)]
+                                : (premium ? any_channel : default_channel).index.front();
+      out.nearest_uav[static_cast<std::size_t>(k)] = uav;
       out.nearest_sq_m2[static_cast<std::size_t>(k)] = best;
     }
   });

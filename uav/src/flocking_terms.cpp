@@ -1,5 +1,7 @@
 #include "uav/flocking_terms.h"
 
+#include "uav/spatial_grid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -75,12 +77,29 @@ void lattice_and_consensus(const ControlView& view, const ControlParams& control
       ramp[static_cast<std::size_t>(i)] =
           over_capacity_ramp(view.association.candidates[static_cast<std::size_t>(i)], fleet.capacity, control);
   const bool own_load = options.over_capacity_reading == OverCapacityReading::own_equation;
+  // N_i from a spatial grid of the alive UAVs (spatial_grid.h): the candidates in the cells around q_i,
+  // sorted by index so that f_i and g_i sum their terms in the same order as a scan of every UAV.
+  std::vector<int> alive;
+  std::vector<double> xs, ys;
+  for (int i = 0; i < m; ++i) {
+    if (!s.alive[static_cast<std::size_t>(i)]) continue;
+    alive.push_back(i);
+    xs.push_back(s.positions_m(0, i));
+    ys.push_back(s.positions_m(1, i));
+  }
+  SpatialGrid grid;
+  grid.build(xs, ys, alive, std::max(lattice_range_m, 1.0));
+  std::vector<int> near;
   for (int i = 0; i < m; ++i) {
     if (!s.alive[static_cast<std::size_t>(i)]) continue;
     Eigen::Vector2d f = Eigen::Vector2d::Zero();
     Eigen::Vector2d g = Eigen::Vector2d::Zero();
-    for (int j = 0; j < m; ++j) {
-      if (j == i || !s.alive[static_cast<std::size_t>(j)]) continue;
+    near.clear();
+    grid.for_each_near(s.positions_m(0, i), s.positions_m(1, i), lattice_range_m,
+                       [&](int slot) { near.push_back(grid.ids()[static_cast<std::size_t>(slot)]); });
+    std::sort(near.begin(), near.end());
+    for (int j : near) {
+      if (j == i) continue;
       const Eigen::Vector2d z = s.positions_m.col(j) - s.positions_m.col(i);
       if (z.squaredNorm() >= range_sq) continue;  // N_i: neighbours within r
       const double z_sigma = sigma_norm(z, eps);

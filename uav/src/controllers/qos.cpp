@@ -2,9 +2,12 @@
 
 #include "../check.h"
 #include "../parallel.h"
+#include "uav/spatial_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -79,24 +82,38 @@ double repulsion_deficit(double rate_mbps, double target_mbps) {
 
 namespace {
 
-// The nearest user that `uav` could serve (premium users on any channel, regular ones on channel 0 only)
-// and that nobody serves, or -1.
-int nearest_unserved_user(const ControlView& in, int uav) {
-  const Eigen::Vector2d q = in.state.positions_m.col(uav);
-  const bool private_channel = in.state.channels[static_cast<std::size_t>(uav)] != 0;
-  int best_user = -1;
-  double best = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < in.users.size(); ++k) {
-    const auto u = static_cast<std::size_t>(k);
-    if (in.association.serving_uav[u] >= 0) continue;
-    if (private_channel && in.users.classes[u] != UserClass::premium) continue;
-    const double d2 = (in.users.positions_m.col(k) - q).squaredNorm();
-    if (d2 < best) {
-      best = d2;
-      best_user = k;
+// The unserved users in two spatial grids: every one (for UAVs on channel 0), and the premium ones (for
+// UAVs on a private channel, which only premium users may use).
+struct UnservedUsers {
+  SpatialGrid any, premium;
+  UnservedUsers(const ControlView& in, double cell_m) {
+    std::vector<int> ids, premium_ids;
+    std::vector<double> xs, ys, premium_xs, premium_ys;
+    for (int k = 0; k < in.users.size(); ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      if (in.association.serving_uav[u] >= 0) continue;
+      ids.push_back(k);
+      xs.push_back(in.users.positions_m(0, k));
+      ys.push_back(in.users.positions_m(1, k));
+      if (in.users.classes[u] != UserClass::premium) continue;
+      premium_ids.push_back(k);
+      premium_xs.push_back(in.users.positions_m(0, k));
+      premium_ys.push_back(in.users.positions_m(1, k));
     }
+    any.build(xs, ys, ids, cell_m);
+    premium.build(premium_xs, premium_ys, premium_ids, cell_m);
   }
-  return best_user;
+};
+
+// The nearest user that `uav` could serve (premium users on any channel, regular ones on channel 0 only)
+// and that nobody serves, or -1: least squared distance, ties to the lower user index (as a scan of
+// every user in index order gives).
+int nearest_unserved_user(const ControlView& in, const UnservedUsers& unserved, int uav) {
+  const bool private_channel = in.state.channels[static_cast<std::size_t>(uav)] != 0;
+  const SpatialGrid& grid = private_channel ? unserved.premium : unserved.any;
+  double best = 0.0;
+  const int slot = grid.nearest(in.state.positions_m(0, uav), in.state.positions_m(1, uav), [](int) { return true; }, best);
+  return slot < 0 ? -1 : grid.ids()[static_cast<std::size_t>(slot)];
 }
 
 }  // namespace
@@ -115,19 +132,29 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
   const double eps = qos.user_gradient == UserGradient::sigma1 ? 1.0 : control.epsilon;  // σ1 = σ_ε at ε = 1
   const bool co_channel = qos.repulsion_set == RepulsionSet::co_channel;
 
-  // Alive UAVs, all of them and grouped by channel (a held-back user pushes only the UAVs on its serving
-  // channel with the co_channel set), and the alive UAVs with spare capacity, for unserved users to pull.
+  // Alive UAVs in a spatial grid (spatial_grid.h): a held-back user pushes only the UAVs within range
+  // (with the co_channel set, only those on its serving channel), found in the cells around it; and the
+  // alive UAVs with spare capacity in another, for unserved users to pull.
   std::vector<int> alive;
-  std::vector<std::vector<int>> on_channel;
+  std::vector<double> alive_x, alive_y;
   std::vector<int> spare;
+  std::vector<double> spare_x, spare_y;
   for (int i = 0; i < m; ++i) {
     if (!s.alive[static_cast<std::size_t>(i)]) continue;
     alive.push_back(i);
-    const auto c = static_cast<std::size_t>(s.channels[static_cast<std::size_t>(i)]);
-    if (on_channel.size() <= c) on_channel.resize(c + 1);
-    on_channel[c].push_back(i);
-    if (in.association.served[static_cast<std::size_t>(i)] < fleet.capacity) spare.push_back(i);
+    alive_x.push_back(s.positions_m(0, i));
+    alive_y.push_back(s.positions_m(1, i));
+    if (in.association.served[static_cast<std::size_t>(i)] < fleet.capacity) {
+      spare.push_back(i);
+      spare_x.push_back(s.positions_m(0, i));
+      spare_y.push_back(s.positions_m(1, i));
+    }
   }
+  const double range_m = std::sqrt(std::max(range_sq, 0.0));
+  const double cell_m = std::max(range_m, 1.0);
+  SpatialGrid alive_grid, spare_grid;
+  alive_grid.build(alive_x, alive_y, alive, cell_m);
+  spare_grid.build(spare_x, spare_y, spare, cell_m);
 
   // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent).
   struct Partial {
@@ -150,15 +177,13 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
       // UAV with room is i).
       int attractor = serving;
       if (attractor < 0 && qos.attract_unserved) {
-        double best = std::numeric_limits<double>::infinity();
-        for (int i : spare) {
-          if (!premium && s.channels[static_cast<std::size_t>(i)] != 0) continue;
-          const double d2 = (s.positions_m.col(i) - x).squaredNorm();
-          if (d2 < best) {
-            best = d2;
-            attractor = i;
-          }
-        }
+        // The nearest spare UAV of an eligible channel, ties to the lower index.
+        double best = 0.0;
+        const int slot = spare_grid.nearest(
+            x.x(), x.y(),
+            [&](int a) { return premium || s.channels[static_cast<std::size_t>(spare_grid.ids()[static_cast<std::size_t>(a)])] == 0; },
+            best);
+        if (slot >= 0) attractor = spare_grid.ids()[static_cast<std::size_t>(slot)];
       }
       if (attractor >= 0) {
         const double c2 = premium ? c2_premium : qos.c2_regular;
@@ -174,15 +199,18 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
           qos.repulsion == RepulsionWeight::deficit ? control.c1 * repulsion_deficit(rate_mbps, target_mbps) : control.c1;
       if (!(weight > 0.0)) continue;
       if (co_channel && serving < 0) continue;
-      const std::vector<int>& pushed =
-          co_channel ? on_channel[static_cast<std::size_t>(s.channels[static_cast<std::size_t>(serving)])] : alive;
-      for (int i : pushed) {
-        if (i == serving || i == attractor) continue;
+      // Each pushed UAV's column gets its own sum over users in user order, so visiting the UAVs in the
+      // grid's order gives the same bits as visiting them in index order.
+      const int pushed_channel = co_channel ? s.channels[static_cast<std::size_t>(serving)] : -1;
+      alive_grid.for_each_near(x.x(), x.y(), range_m, [&](int a) {
+        const int i = alive_grid.ids()[static_cast<std::size_t>(a)];
+        if (i == serving || i == attractor) return;
+        if (co_channel && s.channels[static_cast<std::size_t>(i)] != pushed_channel) return;
         const Eigen::Vector2d z = x - s.positions_m.col(i);
-        if (z.squaredNorm() > range_sq) continue;
+        if (z.squaredNorm() > range_sq) return;
         p.pull.col(i) -= weight * sigma_gradient(z, eps);
         ++p.count[static_cast<std::size_t>(i)];
-      }
+      });
     }
   });
   Eigen::Matrix2Xd pull = Eigen::Matrix2Xd::Zero(2, m);
@@ -203,9 +231,11 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
   // over users within range only, so without this a swarm that starts away from its crowd never finds it.
   if (qos.seek_speed_mps <= 0.0) return;
   const double slow_m = fleet.min_separation_m;
+  std::optional<UnservedUsers> unserved;
   for (int i : alive) {
     if (in.association.served[static_cast<std::size_t>(i)] > 0) continue;
-    const int target = nearest_unserved_user(in, i);
+    if (!unserved) unserved.emplace(in, cell_m);
+    const int target = nearest_unserved_user(in, *unserved, i);
     if (target < 0) continue;
     const Eigen::Vector2d z = users.positions_m.col(target) - s.positions_m.col(i);
     const Eigen::Vector2d desired_mps = qos.seek_speed_mps * z / std::sqrt(z.squaredNorm() + slow_m * slow_m);
