@@ -98,14 +98,16 @@ ReceivedPowerTable::ReceivedPowerTable(const RadioParams& radio, double altitude
   radio.validate();
   detail::check_positive("uav.altitude_m", altitude_m);
   if (intervals < 16) throw std::invalid_argument("ReceivedPowerTable: intervals must be >= 16");
-  values_.resize(static_cast<std::size_t>(intervals) + 1);
-  values_[0] = 0.0;  // s = 0: infinitely far away
+  std::vector<double> values(static_cast<std::size_t>(intervals) + 1);
+  values[0] = 0.0;  // s = 0: infinitely far away
   for (int i = 1; i <= intervals; ++i) {
     const double u = static_cast<double>(i) / intervals;
     // u = H / sqrt(H² + d²)  ⇒  d = H·sqrt(1/u² − 1)
     const double horizontal_m = altitude_m * std::sqrt(std::max(0.0, 1.0 / (u * u) - 1.0));
-    values_[static_cast<std::size_t>(i)] = received_power_mw(horizontal_m, altitude_m, radio);
+    values[static_cast<std::size_t>(i)] = received_power_mw(horizontal_m, altitude_m, radio);
   }
+  samples_.resize(static_cast<std::size_t>(intervals));
+  for (std::size_t i = 0; i < samples_.size(); ++i) samples_[i] = {values[i], values[i + 1] - values[i]};
 }
 
 }  // namespace uav

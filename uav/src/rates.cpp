@@ -39,12 +39,8 @@ void compute_rates(const Users& users, const SwarmState& state, const Associatio
     const auto c = static_cast<std::size_t>(state.channels[static_cast<std::size_t>(serving)]);
     const std::vector<double>& gx = cx[c];
     const std::vector<double>& gy = cy[c];
-    double total_mw = 0.0;
-    for (std::size_t j = 0; j < gx.size(); ++j) {
-      const double dx = gx[j] - x;
-      const double dy = gy[j] - y;
-      total_mw += power.at_sq(dx * dx + dy * dy);
-    }
+    // Every co-channel UAV, in index order (ReceivedPowerTable::sum_at: a vectorised loop).
+    const double total_mw = power.sum_at(gx.data(), gy.data(), gx.size(), x, y);
     const double sdx = state.positions_m(0, serving) - x;
     const double sdy = state.positions_m(1, serving) - y;
     const double signal_mw = power.at_sq(sdx * sdx + sdy * sdy);

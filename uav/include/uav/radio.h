@@ -89,21 +89,38 @@ class ReceivedPowerTable {
 
   /// P_r [mW] at squared horizontal distance `horizontal_sq_m2` [m²].
   [[nodiscard]] double at_sq(double horizontal_sq_m2) const {
-    const double u = altitude_m_ / std::sqrt(altitude_sq_m2_ + horizontal_sq_m2);
-    const double x = u * static_cast<double>(intervals_);
-    int i = static_cast<int>(x);
-    if (i >= intervals_) i = intervals_ - 1;
-    const double t = x - static_cast<double>(i);
-    return values_[static_cast<std::size_t>(i)] + t * (values_[static_cast<std::size_t>(i) + 1] -
-                                                        values_[static_cast<std::size_t>(i)]);
+    const double x = altitude_m_ / std::sqrt(altitude_sq_m2_ + horizontal_sq_m2) * static_cast<double>(intervals_);
+    return lerp(x);
   }
+
+  /// Σ_j P_r [mW] from the `count` transmitters at (`xs[j]`, `ys[j]`) [m] to a receiver at (x, y) [m],
+  /// summed in j order: the same terms, and the same bits, as adding at_sq(dx² + dy²) for j = 0, 1, ….
+  /// Why: the interference sum is the O(users × UAVs) hot loop. The square roots and divisions of a
+  /// block of transmitters run first as a branch-free loop over structure-of-arrays data, which the
+  /// compiler vectorises (2 lanes with SSE2, 4 with AVX); the table lookups and the sum follow. No
+  /// allocation.
+  [[nodiscard]] double sum_at(const double* xs, const double* ys, std::size_t count, double x, double y) const;
+
   [[nodiscard]] double altitude_m() const { return altitude_m_; }
 
  private:
+  // The table at x = u·intervals ∈ [0, intervals]: v[i] + t·(v[i+1] − v[i]), t = x − i.
+  [[nodiscard]] double lerp(double x) const {
+    int i = static_cast<int>(x);
+    if (i >= intervals_) i = intervals_ - 1;
+    const double t = x - static_cast<double>(i);
+    const Sample& s = samples_[static_cast<std::size_t>(i)];
+    return s.value + t * s.step;
+  }
+
+  struct Sample {
+    double value;  // P_r [mW] at u = sin θ = i / intervals
+    double step;   // value at i + 1 minus value at i [mW] (one cache line holds both)
+  };
   double altitude_m_;
   double altitude_sq_m2_;
   int intervals_;
-  std::vector<double> values_;  // P_r [mW] at u = sin θ = i / intervals, i = 0..intervals
+  std::vector<Sample> samples_;  // i = 0..intervals − 1
 };
 
 }  // namespace uav
