@@ -172,5 +172,42 @@ TEST(SpatialGrid, EmptyGridAndNonFinitePlacesFindNothing) {
   EXPECT_EQ(d2, 25.0);
 }
 
+TEST(SpatialGrid, RemovedPointsLeaveEveryLaterQueryAndTheOthersStay) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> coord(-1200.0, 1200.0);
+  Points p = random_points(rng, 400, 60.0, true);
+  SpatialGrid grid;
+  grid.build(p.xs, p.ys, p.ids, 283.0);
+  std::vector<int> removed;
+  for (int round = 0; round < 300; ++round) {
+    const double x = coord(rng), y = coord(rng);
+    // Nearest among the remaining points, against brute force over the points not removed.
+    Points left;
+    for (std::size_t a = 0; a < p.ids.size(); ++a) {
+      if (std::find(removed.begin(), removed.end(), p.ids[a]) != removed.end()) continue;
+      left.xs.push_back(p.xs[a]);
+      left.ys.push_back(p.ys[a]);
+      left.ids.push_back(p.ids[a]);
+    }
+    double want_d2 = 0.0, got_d2 = 0.0;
+    const double limit = round % 2 ? 283.0 * 283.0 : std::numeric_limits<double>::infinity();
+    const int want = brute_nearest(left, x, y, limit, accept_all, want_d2);
+    const int slot = grid.nearest(x, y, [](int) { return true; }, got_d2, limit);
+    ASSERT_EQ(slot < 0 ? -1 : grid.ids()[static_cast<std::size_t>(slot)], want) << "round " << round;
+    std::vector<int> got;
+    grid.for_each_near(x, y, 150.0, [&](int s) {
+      const auto a = static_cast<std::size_t>(s);
+      const double dx = grid.xs()[a] - x, dy = grid.ys()[a] - y;
+      if (dx * dx + dy * dy <= 150.0 * 150.0) got.push_back(grid.ids()[a]);
+    });
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, brute_within(left, x, y, 150.0)) << "round " << round;
+    if (slot >= 0) {  // remove the one found, as overflow_to_next_uav drops a UAV once full
+      removed.push_back(grid.ids()[static_cast<std::size_t>(slot)]);
+      grid.remove(slot);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace uav

@@ -30,14 +30,27 @@ bool served_before(const Users& users, const std::vector<double>& nearest_sq_m2,
 // nearest other eligible alive UAV within range that still has room. A spatial grid keeps
 // it to the UAVs near each; it stays sequential, since each user's choice depends on who came before.
 void overflow_to_next(const Users& users, const SwarmState& state, double range_sq_m2, int capacity, Association& out) {
-  std::vector<int> left_out;
+  // Sorted on packed keys (the order of served_before: a total order, so any sort gives the same list).
+  struct Key {
+    bool regular;
+    double nearest_sq_m2;
+    int user;
+    bool operator<(const Key& o) const {
+      if (regular != o.regular) return !regular;
+      if (nearest_sq_m2 != o.nearest_sq_m2) return nearest_sq_m2 < o.nearest_sq_m2;
+      return user < o.user;
+    }
+  };
+  std::vector<Key> keys;
   for (int k = 0; k < users.size(); ++k) {
     const auto u = static_cast<std::size_t>(k);
-    if (out.serving_uav[u] < 0 && out.nearest_uav[u] >= 0 && out.nearest_sq_m2[u] <= range_sq_m2) left_out.push_back(k);
+    if (out.serving_uav[u] < 0 && out.nearest_uav[u] >= 0 && out.nearest_sq_m2[u] <= range_sq_m2)
+      keys.push_back({users.classes[u] != UserClass::premium, out.nearest_sq_m2[u], k});
   }
-  std::sort(left_out.begin(), left_out.end(),
-            [&](int lhs, int rhs) { return served_before(users, out.nearest_sq_m2, lhs, rhs); });
-  // The alive UAVs with room, in a spatial grid; a UAV leaves the candidates (`full`) when it fills.
+  std::sort(keys.begin(), keys.end());
+  std::vector<int> left_out(keys.size());
+  for (std::size_t a = 0; a < keys.size(); ++a) left_out[a] = keys[a].user;
+  // The alive UAVs with room, in a spatial grid; a UAV leaves the grid when it fills.
   std::vector<int> index;
   std::vector<double> xs, ys;
   for (int i = 0; i < state.size(); ++i) {
@@ -50,7 +63,6 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   if (index.empty()) return;
   SpatialGrid grid;
   grid.build(xs, ys, index, std::sqrt(std::max(range_sq_m2, 1.0)));
-  std::vector<std::uint8_t> full(static_cast<std::size_t>(state.size()), 0);
   auto rooms = static_cast<int>(index.size());
   for (int k : left_out) {
     if (rooms == 0) break;
@@ -61,17 +73,14 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     double best = 0.0;
     const int slot = grid.nearest(
         users.positions_m(0, k), users.positions_m(1, k),
-        [&](int s) {
-          const auto i = static_cast<std::size_t>(grid.ids()[static_cast<std::size_t>(s)]);
-          return !full[i] && (premium || state.channels[i] == 0);
-        },
+        [&](int s) { return premium || state.channels[static_cast<std::size_t>(grid.ids()[static_cast<std::size_t>(s)])] == 0; },
         best, range_sq_m2);
     if (slot < 0) continue;
     const int uav = grid.ids()[static_cast<std::size_t>(slot)];
     out.serving_uav[u] = uav;
     --out.unserved_over_capacity;
     if (++out.served[static_cast<std::size_t>(uav)] >= capacity) {
-      full[static_cast<std::size_t>(uav)] = 1;
+      grid.remove(slot);  // full: no later user's candidate
       --rooms;
     }
   }

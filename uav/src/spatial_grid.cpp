@@ -18,6 +18,8 @@ void SpatialGrid::build(const std::vector<double>& xs, const std::vector<double>
   if (n == 0) {
     nx_ = ny_ = 0;
     start_.assign(1, 0);
+    end_.clear();
+    slot_cell_.clear();
     return;
   }
   // The bounding box of the finite points; a non-finite one (which no exact distance test accepts)
@@ -70,6 +72,19 @@ void SpatialGrid::build(const std::vector<double>& xs, const std::vector<double>
   }
   for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
+  end_.assign(start_.begin() + 1, start_.end());
+  slot_cell_.resize(n);
+  for (std::size_t c = 0; c < cells; ++c)
+    for (int slot = start_[c]; slot < start_[c + 1]; ++slot) slot_cell_[static_cast<std::size_t>(slot)] = static_cast<int>(c);
+}
+
+void SpatialGrid::remove(int slot) {
+  const auto s = static_cast<std::size_t>(slot);
+  const auto c = static_cast<std::size_t>(slot_cell_.at(s));
+  const auto last = static_cast<std::size_t>(--end_[c]);
+  xs_[s] = xs_[last];
+  ys_[s] = ys_[last];
+  ids_[s] = ids_[last];
 }
 
 bool SpatialGrid::cell_span(double x, double y, double r, int& x0, int& x1, int& y0, int& y1) const {

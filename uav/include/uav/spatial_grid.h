@@ -59,10 +59,10 @@ class SpatialGrid {
     if (!cell_span(x, y, radius_m, x0, x1, y0, y1)) return;
     for (int cy = y0; cy <= y1; ++cy) {
       const std::size_t row = static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_);
-      // Cells of one row are contiguous in the slot order: one range per row.
-      const int begin = start_[row + static_cast<std::size_t>(x0)];
-      const int end = start_[row + static_cast<std::size_t>(x1) + 1];
-      for (int slot = begin; slot < end; ++slot) fn(slot);
+      for (int cx = x0; cx <= x1; ++cx) {
+        const std::size_t c = row + static_cast<std::size_t>(cx);
+        for (int slot = start_[c]; slot < end_[c]; ++slot) fn(slot);
+      }
     }
   }
 
@@ -79,7 +79,7 @@ class SpatialGrid {
     int best_id = std::numeric_limits<int>::max();
     auto visit_cell = [&](int cx, int cy) {
       const std::size_t c = static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx);
-      for (int slot = start_[c]; slot < start_[c + 1]; ++slot) {
+      for (int slot = start_[c]; slot < end_[c]; ++slot) {
         const double dx = xs_[static_cast<std::size_t>(slot)] - x;
         const double dy = ys_[static_cast<std::size_t>(slot)] - y;
         const double d2 = dx * dx + dy * dy;
@@ -129,6 +129,11 @@ class SpatialGrid {
     return best_slot;
   }
 
+  /// Removes the point in `slot` from every later query (until the next build). The last remaining point
+  /// of the same cell moves into `slot`: other slots of that cell may change, ids stay with their points.
+  /// O(1). Why: overflow_to_next_uav drops a UAV from the candidates once it is full.
+  void remove(int slot);
+
   [[nodiscard]] const std::vector<double>& xs() const { return xs_; }  ///< x of each slot [m].
   [[nodiscard]] const std::vector<double>& ys() const { return ys_; }  ///< y of each slot [m].
   [[nodiscard]] const std::vector<int>& ids() const { return ids_; }   ///< id of each slot.
@@ -141,6 +146,8 @@ class SpatialGrid {
   double cell_m_ = 1.0;
   int nx_ = 0, ny_ = 0;
   std::vector<int> start_;  // nx·ny + 1 slot offsets, row-major (y outer)
+  std::vector<int> end_;    // nx·ny: one past each cell's last remaining slot (start_[c + 1] until remove)
+  std::vector<int> slot_cell_;  // the cell of each slot
   std::vector<double> xs_, ys_;
   std::vector<int> ids_;
   std::vector<int> cell_of_;  // scratch: the cell of each input point

@@ -207,8 +207,10 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
         if (i == serving || i == attractor) return;
         if (co_channel && s.channels[static_cast<std::size_t>(i)] != pushed_channel) return;
         const Eigen::Vector2d z = x - s.positions_m.col(i);
-        if (z.squaredNorm() > range_sq) return;
-        p.pull.col(i) -= weight * sigma_gradient(z, eps);
+        const double z2 = z.squaredNorm();
+        if (z2 > range_sq) return;
+        // sigma_gradient(z, eps) written out (the same operations, inlined in this hot loop).
+        p.pull.col(i) -= weight * Eigen::Vector2d(z / std::sqrt(1.0 + eps * z2));
         ++p.count[static_cast<std::size_t>(i)];
       });
     }
