@@ -3,3 +3,11 @@ if(bench_sources)
   add_executable(uav_bench ${bench_sources})
   target_link_libraries(uav_bench PRIVATE uav benchmark::benchmark_main uavcosim_warnings)
 endif()
+
+# The libsumo floor (sumo_floor.cpp): a bare loop that steps a .sumocfg and reads every person, for
+# scripts/bench-cosim.py. Only where the co-simulation (and so SUMO) is built.
+if(UAVCOSIM_BUILD_COSIM)
+  find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
+  add_executable(sumo_floor ${CMAKE_CURRENT_SOURCE_DIR}/sumo_floor.cpp)
+  target_link_libraries(sumo_floor PRIVATE SUMO::libsumocpp)
+endif()

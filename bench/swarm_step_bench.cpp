@@ -67,9 +67,10 @@ void BM_SwarmStep(benchmark::State& bench) {
 
 }  // namespace
 
-// {users, UAVs, threads, reading (0 paper, 1 robust)}: the paper's scale, and a 20,000-walker parade on
-// one core and on all cores, under both readings (their user terms differ: the paper's repulsion visits
-// every UAV in range of a user below target, the robust one only those on its serving channel).
+// {users, UAVs, threads, reading (0 paper, 1 robust)}: the paper's scale, a 20,000-walker parade on
+// one core and on all cores, and 100,000 users / 1,000 UAVs (issue 16's largest case) on all cores,
+// under both readings (their user terms differ: the paper's repulsion visits every UAV in range of a
+// user below target, the robust one only those on its serving channel).
 BENCHMARK(BM_SwarmStep)
     ->ArgNames({"users", "uavs", "threads", "reading"})
     ->Args({600, 15, 0, 0})
@@ -78,5 +79,7 @@ BENCHMARK(BM_SwarmStep)
     ->Args({20000, 300, 0, 0})
     ->Args({20000, 300, 1, 1})
     ->Args({20000, 300, 0, 1})
+    ->Args({100000, 1000, 0, 0})
+    ->Args({100000, 1000, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -6,6 +6,9 @@
 #   tests/regression/controller_hashes.sh BINARY SOURCE_DIR record   # writes tests/fixtures/regression/controller-hashes.txt
 #   tests/regression/controller_hashes.sh BINARY SOURCE_DIR check    # compares against it (exit 1, naming each difference)
 #
+# routes/city/ is left out: its scenarios are issue 16's city-scale benchmarks (20,000 and 100,000
+# walkers, scripts/bench-cosim.py --city), minutes per controller here.
+#
 # The recorded file was made from the main branch before the controllers moved behind one interface;
 # a change that alters outputs on purpose re-records it (`record`) and says why in its commit.
 set -euo pipefail
@@ -24,7 +27,7 @@ controllers=("qos-paper:--set control.mode=qos --set control.reading=paper"
 actual="$work/hashes.txt"
 : >"$actual"
 cd "$source_dir"
-for scenario in $(find routes -name '*.toml' ! -name '*.sweep.toml' | LC_ALL=C sort); do
+for scenario in $(find routes -name '*.toml' ! -name '*.sweep.toml' ! -path 'routes/city/*' | LC_ALL=C sort); do
   for entry in "${controllers[@]}"; do
     name=${entry%%:*}
     # shellcheck disable=SC2206
