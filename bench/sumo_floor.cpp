@@ -11,6 +11,8 @@
 //                  (no 20,000-string copy per step; SUMO's order differs) then getPosition(id) for each
 //   subscriptions  a VAR_POSITION subscription per person, read from getAllSubscriptionResults()
 //   context        one context subscription (VAR_POSITION of every person within 1e7 m of the first)
+//   check          no timing: every step, the departed/arrived-kept list (sorted, as uavcosim keeps it)
+//                  against getIDList(); exits 1 at the first difference
 // Prints one line: wall times of load, the stepping and the reading [s], steps and persons read.
 
 #include <libsumo/libsumo.h>
@@ -58,7 +60,8 @@ int main(int argc, char** argv) {
       break;
     } else return usage();
   }
-  if (reading != "getters" && reading != "departed" && reading != "subscriptions" && reading != "context")
+  if (reading != "getters" && reading != "departed" && reading != "subscriptions" && reading != "context" &&
+      reading != "check")
     return usage();
   try {
     auto t = Clock::now();
@@ -93,6 +96,20 @@ int main(int argc, char** argv) {
         for (const std::string& id : ids) {
           const libsumo::TraCIPosition p = libsumo::Person::getPosition(id);
           sink += p.x + p.y;
+        }
+        read += static_cast<long>(ids.size());
+      } else if (reading == "check") {
+        std::vector<std::string> joined = libsumo::Simulation::getDepartedPersonIDList();
+        std::vector<std::string> left = libsumo::Simulation::getArrivedPersonIDList();
+        std::sort(left.begin(), left.end());
+        std::erase_if(ids, [&](const std::string& id) { return std::binary_search(left.begin(), left.end(), id); });
+        std::erase_if(joined, [&](const std::string& id) { return std::binary_search(left.begin(), left.end(), id); });
+        ids.insert(ids.end(), joined.begin(), joined.end());
+        std::sort(ids.begin(), ids.end());
+        if (ids != libsumo::Person::getIDList()) {
+          std::fprintf(stderr, "sumo_floor: at t = %g s the kept list (%zu) differs from getIDList (%zu)\n",
+                       libsumo::Simulation::getTime(), ids.size(), libsumo::Person::getIDList().size());
+          return 1;
         }
         read += static_cast<long>(ids.size());
       } else if (reading == "subscriptions") {

@@ -187,7 +187,7 @@ std::string without_error_lines(std::string_view text) {
 class LibsumoSource final : public SumoCoupling {
  public:
   /// Claims the process's libsumo; throws std::logic_error when another LibsumoSource holds it.
-  LibsumoSource() : SumoCoupling(Reading::getters) {
+  LibsumoSource() : SumoCoupling(Reading::departed) {
     if (g_libsumo_open.exchange(true)) {
       throw std::logic_error(
           "open_libsumo: a libsumo simulation is already open in this process (libsumo allows one at a time)");

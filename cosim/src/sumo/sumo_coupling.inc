@@ -16,6 +16,9 @@
 /// - Reading persons: in libsumo plain getters beat subscriptions (0.06 ms at 600 walkers); over TraCI a
 ///   getter is a ~33 µs round trip per person, and per-person VAR_POSITION subscriptions (their results
 ///   come with the step's answer) are 20x cheaper. Both ways give the same values in SUMO's order.
+///   libsumo reads `departed`: the id list kept from each step's departed and arrived persons instead of
+///   Person.getIDList(), which builds every id anew each step (at 20,000 walkers a third of the reading,
+///   bench/sumo_floor, docs/performance.md); the same ids in the same order.
 ///
 /// Include it at file scope, after the library's header and after declaring the alias in the anonymous
 /// namespace it fills:
@@ -24,7 +27,9 @@
 ///     namespace cosim { namespace { namespace sumo_api = ::libtraci; } }
 ///     #include "sumo/sumo_coupling.inc"
 
+#include <algorithm>
 #include <cstddef>
+#include <iterator>
 #include <exception>
 #include <optional>
 #include <string>
@@ -58,10 +63,11 @@ class SumoCoupling : public PersonSource {
 
  public:
   /// How read_persons() reads positions (see the file comment).
-  enum class Reading { getters, subscriptions };
+  enum class Reading { getters, subscriptions, departed };
 
   void step() override {
     call("step", [] { sumo_api::Simulation::step(); });
+    if (reading_ == Reading::departed) call("reading departed and arrived persons", [&] { track_departures(); });
   }
   [[nodiscard]] double time_s() const override {
     return call("getTime", [] { return sumo_api::Simulation::getTime(); });
@@ -73,10 +79,14 @@ class SumoCoupling : public PersonSource {
 
   void read_persons(std::vector<std::string>& ids, Eigen::Matrix2Xd& positions_m) override {
     call("reading persons", [&] {
-      ids = sumo_api::Person::getIDList();
+      if (reading_ == Reading::departed) {
+        ids = in_simulation_;  // element-wise: the strings reuse the buffers ids already holds
+      } else {
+        ids = sumo_api::Person::getIDList();
+      }
       const auto n = static_cast<Eigen::Index>(ids.size());
       if (positions_m.cols() != n) positions_m.resize(2, n);  // Keeps the buffer while the count holds.
-      if (reading_ == Reading::getters) {
+      if (reading_ != Reading::subscriptions) {
         for (Eigen::Index i = 0; i < n; ++i) {
           // z is INVALID_DOUBLE_VALUE on 2-D networks; the swarm's users stand on the ground anyway.
           const libsumo::TraCIPosition p = sumo_api::Person::getPosition(ids[static_cast<std::size_t>(i)]);
@@ -148,8 +158,32 @@ class SumoCoupling : public PersonSource {
     }
   }
 
+  // Reading::departed: Person.getIDList() kept up to date from the step's departed and arrived persons,
+  // in the same (id) order, so that reading does not build 20,000 new strings every step.
+  void track_departures() {
+    std::vector<std::string> joined = sumo_api::Simulation::getDepartedPersonIDList();
+    std::vector<std::string> left = sumo_api::Simulation::getArrivedPersonIDList();
+    if (!left.empty()) {
+      std::sort(left.begin(), left.end());
+      std::erase_if(in_simulation_, [&](const std::string& id) { return std::binary_search(left.begin(), left.end(), id); });
+      // A person that departs and arrives within one step is in neither list's remainder.
+      std::erase_if(joined, [&](const std::string& id) { return std::binary_search(left.begin(), left.end(), id); });
+    }
+    if (!joined.empty()) {
+      std::sort(joined.begin(), joined.end());
+      merged_.clear();
+      merged_.reserve(in_simulation_.size() + joined.size());
+      std::merge(std::make_move_iterator(in_simulation_.begin()), std::make_move_iterator(in_simulation_.end()),
+                 std::make_move_iterator(joined.begin()), std::make_move_iterator(joined.end()),
+                 std::back_inserter(merged_));
+      in_simulation_.swap(merged_);
+    }
+  }
+
   Reading reading_;
   double step_length_s_ = 0.0;
+  std::vector<std::string> in_simulation_;  // Reading::departed: the persons in the simulation, id order
+  std::vector<std::string> merged_;
 };
 
 }  // namespace
