@@ -3,8 +3,12 @@
 
 #include "uav/placement.h"
 
+#include "uav/spatial_grid.h"
+
 #include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -33,34 +37,85 @@ Eigen::Matrix2Xd farthest_point_start(const Eigen::Matrix2Xd& p, int k) {
   return centres;
 }
 
-// Every user its nearest centre that still has room, the (user, centre) pairs taken in order of distance.
+// Every user its nearest centre that still has room, the (user, centre) pairs taken in order of distance
+// (ties: lower user, then lower centre).
+//
+// Done without sorting all n·k pairs (6 M at 20,000 users and 300 UAVs, most of a re-plan): a heap holds,
+// for each unassigned user, its nearest centre among those that had room when it was computed, keyed
+// (d², user, centre). Centres only ever fill, so that key is a lower bound of the user's pair with its
+// nearest centre that has room now; when the least key's centre still has room, it is that pair and the
+// least of all pairs still allowed, exactly the pair the sorted list reaches next; when it has filled,
+// the user's key is recomputed. The nearest centre comes from a spatial grid that drops full centres
+// (spatial_grid.h: least d², ties to the lower index, as a scan of the centres in order gives).
 void assign_with_capacity(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& centres, int capacity,
                           std::vector<int>& cluster_of_user, std::vector<int>& sizes) {
   const int n = static_cast<int>(p.cols()), k = static_cast<int>(centres.cols());
-  struct Pair {
-    double d2;
-    int user, centre;
-  };
-  std::vector<Pair> pairs;
-  pairs.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(k));
-  for (int u = 0; u < n; ++u)
-    for (int c = 0; c < k; ++c) pairs.push_back({(p.col(u) - centres.col(c)).squaredNorm(), u, c});
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
-    if (a.d2 != b.d2) return a.d2 < b.d2;
-    return a.user != b.user ? a.user < b.user : a.centre < b.centre;
-  });
   cluster_of_user.assign(static_cast<std::size_t>(n), -1);
   sizes.assign(static_cast<std::size_t>(k), 0);
+  std::vector<double> xs(static_cast<std::size_t>(k)), ys(static_cast<std::size_t>(k));
+  std::vector<int> ids(static_cast<std::size_t>(k));
+  double lo_x = std::numeric_limits<double>::infinity(), hi_x = -lo_x, lo_y = lo_x, hi_y = -lo_x;
+  for (int c = 0; c < k; ++c) {
+    const auto a = static_cast<std::size_t>(c);
+    xs[a] = centres(0, c);
+    ys[a] = centres(1, c);
+    ids[a] = c;
+    lo_x = std::min(lo_x, xs[a]);
+    hi_x = std::max(hi_x, xs[a]);
+    lo_y = std::min(lo_y, ys[a]);
+    hi_y = std::max(hi_y, ys[a]);
+  }
+  SpatialGrid grid;
+  // The largest cell: the centres' extent (the grid picks a few centres a cell below it).
+  const double extent = std::max({hi_x - lo_x, hi_y - lo_y, 1.0});
+  grid.build(xs, ys, ids, std::isfinite(extent) ? extent : 1.0);
+  struct Key {
+    double d2;
+    int user, centre;
+    bool operator>(const Key& o) const {
+      if (d2 != o.d2) return d2 > o.d2;
+      return user != o.user ? user > o.user : centre > o.centre;
+    }
+  };
+  auto nearest = [&](int u, Key& key) {
+    double d2 = 0.0;
+    const int slot = grid.nearest(p(0, u), p(1, u), [](int) { return true; }, d2);
+    if (slot < 0) return false;
+    key = {d2, u, grid.ids()[static_cast<std::size_t>(slot)]};
+    return true;
+  };
+  std::vector<Key> heap;
+  heap.reserve(static_cast<std::size_t>(n));
+  for (int u = 0; u < n; ++u) {
+    Key key{};
+    if (nearest(u, key)) heap.push_back(key);
+  }
+  std::make_heap(heap.begin(), heap.end(), std::greater<>());
   int assigned = 0;
   const int can_assign = std::min(n, k * capacity);
-  for (const Pair& pair : pairs) {
-    if (assigned == can_assign) break;
-    auto& cluster = cluster_of_user[static_cast<std::size_t>(pair.user)];
-    auto& size = sizes[static_cast<std::size_t>(pair.centre)];
-    if (cluster >= 0 || size >= capacity) continue;
-    cluster = pair.centre;
-    ++size;
+  while (!heap.empty() && assigned < can_assign) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+    Key key = heap.back();
+    heap.pop_back();
+    auto& size = sizes[static_cast<std::size_t>(key.centre)];
+    if (size >= capacity) {  // filled since: the user's nearest centre with room now
+      if (nearest(key.user, key)) {
+        heap.push_back(key);
+        std::push_heap(heap.begin(), heap.end(), std::greater<>());
+      }
+      continue;
+    }
+    cluster_of_user[static_cast<std::size_t>(key.user)] = key.centre;
     ++assigned;
+    if (++size >= capacity) {
+      // Drop the full centre from the grid. Its slot is the first holding its id: remove() moves a
+      // cell's last live point into the freed slot, so a stale copy only ever lies after the live one.
+      for (int slot = 0; slot < grid.size(); ++slot) {
+        if (grid.ids()[static_cast<std::size_t>(slot)] != key.centre) continue;
+        grid.remove(slot);
+        break;
+      }
+    }
   }
 }
 
