@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -39,6 +40,29 @@ Scene make_scene(int users, int uavs) {
   return scene;
 }
 
+double count_pairs(const uav::Swarm& swarm, const uav::Users& users, double* repulsion_pairs) {
+  const uav::SwarmState& s = swarm.state();
+  const uav::Association& a = swarm.association();
+  const uav::SwarmParams& p = swarm.params();
+  std::vector<int> on_channel(static_cast<std::size_t>(p.radio.channels), 0);
+  for (int i = 0; i < s.size(); ++i)
+    if (s.alive[static_cast<std::size_t>(i)]) ++on_channel[static_cast<std::size_t>(s.channels[static_cast<std::size_t>(i)])];
+  const double range_sq = p.fleet.comm_range_m * p.fleet.comm_range_m - p.fleet.altitude_m * p.fleet.altitude_m;
+  const bool co_channel = p.qos.repulsion_set == uav::RepulsionSet::co_channel;
+  double pairs = 0.0;
+  for (int k = 0; k < users.size(); ++k) {
+    const int serving = a.serving_uav[static_cast<std::size_t>(k)];
+    if (serving >= 0) pairs += on_channel[static_cast<std::size_t>(s.channels[static_cast<std::size_t>(serving)])];
+    if (swarm.qos().satisfied[static_cast<std::size_t>(k)] || (co_channel && serving < 0)) continue;
+    for (int i = 0; i < s.size(); ++i) {
+      if (!s.alive[static_cast<std::size_t>(i)] || i == serving) continue;
+      if (co_channel && s.channels[static_cast<std::size_t>(i)] != s.channels[static_cast<std::size_t>(serving)]) continue;
+      if ((users.positions_m.col(k) - s.positions_m.col(i)).squaredNorm() <= range_sq) *repulsion_pairs += 1.0;
+    }
+  }
+  return pairs;
+}
+
 void BM_SwarmStep(benchmark::State& bench) {
   const int users = static_cast<int>(bench.range(0));
   const int uavs = static_cast<int>(bench.range(1));
@@ -63,7 +87,38 @@ void BM_SwarmStep(benchmark::State& bench) {
   bench.counters["control_ms"] = 1e3 * stages.control_s / n;
   bench.counters["integrate_ms"] = 1e3 * stages.integrate_s / n;
   bench.counters["pairs"] = static_cast<double>(users) * uavs;
+  // The pair terms the step cannot avoid (docs/performance.md, the pair floor), counted once after the
+  // timed loop, at the swarm's last state: every served user × every alive UAV on its serving channel
+  // (the interference sum), and every user below target × the UAVs within range it pushes (the
+  // repulsion set of the reading).
+  double repulsion_pairs = 0.0;
+  swarm.evaluate(scene.users, t);
+  bench.counters["interference_pairs"] = count_pairs(swarm, scene.users, &repulsion_pairs);
+  bench.counters["repulsion_pairs"] = repulsion_pairs;
 }
+
+// The interference sum's tight loop alone (ReceivedPowerTable::sum_at): one receiver against `uavs`
+// co-channel transmitters spread over 2 km × 500 m; the time per pair is the rates stage's cost per pair.
+void BM_InterferenceSumPerPair(benchmark::State& bench) {
+  const auto uavs = static_cast<std::size_t>(bench.range(0));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(0.0, 2000.0), y(-250.0, 250.0);
+  std::vector<double> xs(uavs), ys(uavs);
+  for (std::size_t j = 0; j < uavs; ++j) {
+    xs[j] = x(rng);
+    ys[j] = y(rng);
+  }
+  const uav::ReceivedPowerTable power(uav::RadioParams{}, 100.0);
+  double receiver = 0.0, sink = 0.0;
+  for (auto _ : bench) {
+    sink += power.sum_at(xs.data(), ys.data(), uavs, receiver, 0.0);
+    receiver = receiver < 2000.0 ? receiver + 0.7 : 0.0;
+  }
+  benchmark::DoNotOptimize(sink);
+  // items_per_second: pairs per second (1e9 / it = ns per pair).
+  bench.SetItemsProcessed(static_cast<std::int64_t>(uavs) * bench.iterations());
+}
+BENCHMARK(BM_InterferenceSumPerPair)->Arg(240)->Arg(800);
 
 }  // namespace
 

@@ -149,10 +149,19 @@ TEST(SpatialGrid, CellSideStaysWithinTheRequestedBoundsAndCellsStayFew) {
   EXPECT_GE(grid.cell_m(), 283.0 / 16.0);
   EXPECT_LE(grid.cell_m(), 283.0);
   EXPECT_NEAR(grid.cell_m(), 2.0 * std::sqrt(1200.0 * 300.0 / 300.0), 2.0);
-  // Two points 1e7 m apart: the side grows so that the cells stay O(points).
+  // A few points: one cell.
+  SpatialGrid few;
+  few.build(std::vector<double>(p.xs.begin(), p.xs.begin() + 15), std::vector<double>(p.ys.begin(), p.ys.begin() + 15),
+            std::vector<int>(p.ids.begin(), p.ids.begin() + 15), 283.0);
+  EXPECT_EQ(few.cells_x() * few.cells_y(), 1);
+  // Points 1e7 m apart: the side grows so that the cells stay O(points).
   SpatialGrid spread;
-  spread.build({0.0, 1e7}, {0.0, 1e7}, {0, 1}, 1.0);
-  EXPECT_LE(static_cast<std::int64_t>(spread.cells_x()) * spread.cells_y(), 4 * 2 + 64);
+  std::vector<double> sx(100, 0.0), sy(100, 0.0);
+  std::vector<int> sid(100);
+  for (int a = 0; a < 100; ++a) sid[static_cast<std::size_t>(a)] = a;
+  sx[1] = sy[1] = 1e7;
+  spread.build(sx, sy, sid, 1.0);
+  EXPECT_LE(static_cast<std::int64_t>(spread.cells_x()) * spread.cells_y(), 4 * 100 + 64);
   double d2 = 0.0;
   EXPECT_EQ(spread.ids()[static_cast<std::size_t>(spread.nearest(9e6, 9e6, [](int) { return true; }, d2))], 1);
 }

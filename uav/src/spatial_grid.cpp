@@ -38,6 +38,9 @@ void SpatialGrid::build(const std::vector<double>& xs, const std::vector<double>
   const double area_m2 = (hi_x - lo_x) * (hi_y - lo_y);
   double side = std::clamp(2.0 * std::sqrt(area_m2 / static_cast<double>(n)), cell_m / 16.0, cell_m);
   if (!std::isfinite(side)) side = cell_m;
+  // A few points (the paper's 15 UAVs): one cell holding them all, so that a query is the plain scan it
+  // would be without a grid, without the rings' overhead.
+  if (n <= small_grid_points) side = std::max({side, hi_x - lo_x, hi_y - lo_y}) * 1.5 + 1.0;
   // Grow the side until the bounding box fits in max_cells cells (and in an int per axis).
   auto cells_along = [&](double extent) { return static_cast<std::int64_t>(std::floor(extent / side)) + 1; };
   while (cells_along(hi_x - lo_x) * cells_along(hi_y - lo_y) > max_cells || cells_along(hi_x - lo_x) > (1 << 20) ||

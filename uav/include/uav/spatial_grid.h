@@ -37,9 +37,13 @@ class SpatialGrid {
   /// to [cell_m/16, cell_m], so that a nearest-point query at the density of a city-scale swarm visits
   /// a few dozen points rather than a range's hundreds. The side then grows while the bounding box would
   /// need more than `max_cells` cells (0: 4·points + 64), so memory stays O(points) whatever their
-  /// spread. Queries are exact for any side. Buffers are reused across builds.
+  /// spread. Up to `small_grid_points` points share one cell (a query is then a plain scan). Queries are
+  /// exact for any side. Buffers are reused across builds.
   void build(const std::vector<double>& xs, const std::vector<double>& ys, const std::vector<int>& ids, double cell_m,
              std::int64_t max_cells = 0);
+
+  /// Up to this many points, one cell: a scan of a few dozen beats the rings' bookkeeping.
+  static constexpr std::size_t small_grid_points = 48;
 
   /// Number of points.
   [[nodiscard]] int size() const { return static_cast<int>(ids_.size()); }
@@ -55,6 +59,10 @@ class SpatialGrid {
   template <class Fn>
   void for_each_near(double x, double y, double radius_m, Fn&& fn) const {
     if (ids_.empty() || !std::isfinite(x) || !std::isfinite(y)) return;
+    if (nx_ == 1 && ny_ == 1) {  // one cell (a few points): every point
+      for (int slot = 0; slot < end_[0]; ++slot) fn(slot);
+      return;
+    }
     int x0, x1, y0, y1;
     if (!cell_span(x, y, radius_m, x0, x1, y0, y1)) return;
     for (int cy = y0; cy <= y1; ++cy) {
@@ -93,6 +101,10 @@ class SpatialGrid {
         }
       }
     };
+    if (nx_ == 1 && ny_ == 1) {  // one cell (a few points): a plain scan
+      visit_cell(0, 0);
+      return best_slot;
+    }
     // The cell of (x, y), possibly outside the grid, and the first ring that meets the grid.
     const double fx = std::floor((x - x0_m_) / cell_m_);
     const double fy = std::floor((y - y0_m_) / cell_m_);
