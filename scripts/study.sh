@@ -5,8 +5,10 @@
 # copied into docs/figures/study/), the single runs behind the maps and timelines of sections 2-3, and the
 # tables of sections 2-5 (scripts/reading-study.py --fill, into the page's own markers; skip them with
 # STUDY_SKIP_READING=1). Only the prose is written by hand: check it against the new tables.
-# From nothing, on the 2-core machine of docs/performance.md with nothing else running: 16 minutes (940 s) for
-# the sweeps, 18 minutes (1,100 s) for reading-study.py, 34 minutes (2,059 s) in all (measured 2026-12-13).
+# From nothing, on the 2-core machine of docs/performance.md: 78 minutes (4,693 s) measured 2026-12-16 with
+# other builds and tests running beside it (34 minutes on an idle machine before this version's six
+# controllers, gatherings and 19-start first experiment); sections 2-5's tables (reading-study.py) are
+# 31 minutes of it.
 #   scripts/study.sh [OUT]        # default out/study; rerun to resume: a sweep folder and reading-study.py
 #                                 # reuse a complete run only of the same build (summary.json build_id) and
 #                                 # redo the others (after a rebuild: all of them, into the same OUT)
@@ -18,7 +20,7 @@ bin=${UAVCOSIM_BIN:-build/release/cosim/uavcosim}
 start=$(date +%s)
 sweeps=(routes/study/turn routes/study/split routes/study/share routes/study/speed routes/study/size
         routes/study/gathering routes/study/gathering-walking routes/paper/fig5 routes/paper/fig5-walking
-        routes/study/city)
+        routes/study/starve routes/study/city)
 for s in "${sweeps[@]}"; do
   name=$(basename "$s")
   t0=$(date +%s)
@@ -69,7 +71,7 @@ if [ "${STUDY_SKIP_READING:-0}" != 1 ]; then
     python3 scripts/reading-study.py "$study" "$@" --binary "$bin" --out "$out/reading-study" \
       --fill docs/reproduction.md > "$out/reading-$study.md"
   }
-  reading first --seeds 5
+  reading first --seeds 19
   reading timeline --seeds 3
   reading verdict --seeds 5
   reading rescue --seeds 3

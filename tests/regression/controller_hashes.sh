@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The controller regression: every shipped scenario (routes/**/*.toml) under every built-in controller
-# (qos with the paper's and the robust reading, flocking, static, kmeans), 40 simulated seconds each
+# (qos with the paper's and the robust reading, flocking, flocking_switching, static, kmeans), 40 simulated seconds each
 # (past the parade's failures at 15 s and several k-means re-plans), and the SHA-256 of each CSV output.
 #
 #   tests/regression/controller_hashes.sh BINARY SOURCE_DIR record   # writes tests/fixtures/regression/controller-hashes.txt
@@ -22,6 +22,7 @@ trap 'rm -rf "$work"' EXIT
 controllers=("qos-paper:--set control.mode=qos --set control.reading=paper"
              "qos-robust:--set control.mode=qos --set control.reading=robust"
              "flocking:--set control.mode=flocking"
+             "flocking_switching:--set control.mode=flocking_switching"
              "static:--set control.mode=static"
              "kmeans:--set control.mode=kmeans")
 actual="$work/hashes.txt"

@@ -212,12 +212,17 @@ TEST(ChannelSwitcher, ReachTestKeepsThePapersStallCondition) {
 }
 
 // keep_regular_coverage: UAV 0 serves a stalled premium user and a regular user; UAV 1 is 400 m away on
-// channel 0, out of the regular user's reach (r² − H² = 300² − 100²: 283 m), UAV 2 at 150 m within it.
+// channel 0, out of the regular user's reach (r² − H² = 300² − 100²: 283 m) and busy with a user of its
+// own, UAV 2 at 150 m within it but on a private channel.
 TEST(ChannelSwitcher, CoverageGuardHoldsASwitchThatWouldLeaveAServedRegularUserWithNoChannelZeroUav) {
   for (const bool guard : {false, true}) {
     Fixture f;
+    f.users = make_users({{0, 0, P, 100}, {0, 0, R, 10}, {400, 0, R, 10}});
     f.state = make_state({{0, 0}, {400, 0}, {150, 0}});
-    f.association.serving_uav = {0, 0};
+    f.association.serving_uav = {0, 0, 1};  // UAV 1 is busy with a user of its own: it will not seek
+    f.qos.rate_mbps = {50.0, 20.0, 20.0};
+    f.qos.sinr_db = {0.0, 0.0, 0.0};
+    f.qos.satisfied = {0, 1, 1};
     f.state.channels[2] = 3;  // the UAV within reach is on a private channel: no cover
     ChannelSwitchParams params;
     params.keep_regular_coverage = guard;
@@ -228,10 +233,27 @@ TEST(ChannelSwitcher, CoverageGuardHoldsASwitchThatWouldLeaveAServedRegularUserW
   }
 }
 
+// The first experiment's trap: UAV 0 serves all three users, UAV 1 idles far away on channel 0. The
+// switch leaves the regular user unserved for a moment, and the seek term sends the idle UAV to it.
+TEST(ChannelSwitcher, CoverageGuardLetsTheUavSwitchWhenAnIdleChannelZeroUavCanSeekItsRegularUsers) {
+  Fixture f;
+  f.state = make_state({{0, 0}, {900, 0}, {1500, 0}});  // UAVs 1 and 2 out of reach; 1 and 2 serve nobody
+  f.association.serving_uav = {0, 0};
+  ChannelSwitchParams params;
+  params.keep_regular_coverage = true;
+  ChannelSwitcher switcher(3, params);
+  for (double t = 0.0; t < 5.0 - 1e-6; t += 0.1) EXPECT_TRUE(f.step(switcher, t).empty());
+  EXPECT_EQ(f.step(switcher, 5.0).size(), 1u);
+}
+
 TEST(ChannelSwitcher, CoverageGuardLetsTheUavSwitchWhenAnotherChannelZeroUavCoversItsRegularUsers) {
   Fixture f;
+  f.users = make_users({{0, 0, P, 100}, {0, 0, R, 10}, {400, 0, R, 10}, {150, 0, R, 10}});
   f.state = make_state({{0, 0}, {400, 0}, {150, 0}});  // UAV 2, on channel 0, is 150 m from the user
-  f.association.serving_uav = {0, 0};
+  f.association.serving_uav = {0, 0, 1, 2};               // nobody idles: only the cover lets UAV 0 go
+  f.qos.rate_mbps = {50.0, 20.0, 20.0, 20.0};
+  f.qos.sinr_db = {0.0, 0.0, 0.0, 0.0};
+  f.qos.satisfied = {0, 1, 1, 1};
   ChannelSwitchParams params;
   params.keep_regular_coverage = true;
   ChannelSwitcher switcher(3, params);

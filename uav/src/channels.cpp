@@ -93,13 +93,23 @@ void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, co
 bool ChannelSwitcher::regular_users_covered_without(int uav, const Users& users, const Association& association,
                                                     const SwarmState& state, const std::vector<int>& channel_after,
                                                     const FleetParams& fleet) {
+  // An idle UAV on channel 0 (serving nobody at t) will be sent to users left unserved (the seek term):
+  // the switch strands nobody for good.
+  const int m = state.size();
+  std::vector<std::uint8_t> busy(static_cast<std::size_t>(m), 0);
+  for (const int serving : association.serving_uav)
+    if (serving >= 0) busy[static_cast<std::size_t>(serving)] = 1;
+  for (int j = 0; j < m; ++j) {
+    const auto v = static_cast<std::size_t>(j);
+    if (j != uav && state.alive[v] && channel_after[v] == 0 && !busy[v]) return true;
+  }
   // In range: 3-D distance ≤ r at altitude H, as association.h's test.
   const double reach_sq_m2 = fleet.comm_range_m * fleet.comm_range_m - fleet.altitude_m * fleet.altitude_m;
   for (int k = 0; k < users.size(); ++k) {
     const auto u = static_cast<std::size_t>(k);
     if (association.serving_uav[u] != uav || users.classes[u] != UserClass::regular) continue;
     bool covered = false;
-    for (int j = 0; j < state.size() && !covered; ++j) {
+    for (int j = 0; j < m && !covered; ++j) {
       const auto v = static_cast<std::size_t>(j);
       covered = j != uav && state.alive[v] && channel_after[v] == 0 &&
                 (state.positions_m.col(j) - users.positions_m.col(k)).squaredNorm() <= reach_sq_m2;

@@ -22,7 +22,8 @@
 ///
 /// Our guard (`keep_regular_coverage`, the robust reading): a UAV on channel 0 does not leave it while a
 /// regular user it serves has no other alive channel-0 UAV within range (after this step's decisions of
-/// the UAVs before it), since regular users may use channel 0 only and would be left with no UAV at all.
+/// the UAVs before it), since regular users may use channel 0 only and would be left with no UAV at all,
+/// unless another alive channel-0 UAV serves nobody (the seek term sends such a UAV to unserved users).
 /// The decision is held, not blocked: it is taken again at the next step.
 ///
 /// Either way, from then on the UAV serves premium users only (association.h: regular users use channel
@@ -112,8 +113,9 @@ class ChannelSwitcher {
   // Marks the UAVs that serve a premium user below target whose rate has not improved, or (reach
   // horizon H > 0) will not reach its target within H at its present rate of improvement (per_user).
   void flag_stalled_per_user(double now_s, const Users& users, const Association& association, const UserQos& qos);
-  // keep_regular_coverage: whether every regular user UAV `uav` serves has another alive UAV on channel 0
-  // (channel_after: the channels once this step's decisions so far apply) within range.
+  // keep_regular_coverage: whether UAV `uav` may leave channel 0: another alive channel-0 UAV serves
+  // nobody, or every regular user `uav` serves has another alive channel-0 UAV within range
+  // (channel_after: the channels once this step's decisions so far apply).
   [[nodiscard]] static bool regular_users_covered_without(int uav, const Users& users, const Association& association,
                                                           const SwarmState& state, const std::vector<int>& channel_after,
                                                           const FleetParams& fleet);
