@@ -139,7 +139,8 @@ std::vector<ChannelSwitch> ChannelSwitcher::decide(double now_s, const Users& us
     ++premium_count_[static_cast<std::size_t>(uav)];
     if (!per_user && !qos.satisfied[static_cast<std::size_t>(k)]) premium_below_[static_cast<std::size_t>(uav)] = 1;
   }
-  // per_user: premium_below_ marks the UAVs serving a premium user below target with C_m ≤ μ_m.
+  // per_user: premium_below_ marks the UAVs serving a premium user below target with C_m ≤ μ_m (or, with
+  // a reach horizon, one that will not reach its target within it).
   if (per_user) flag_stalled_per_user(now_s, users, association, qos);
 
   std::vector<std::uint8_t> used(static_cast<std::size_t>(channels_available), 0);
