@@ -10,11 +10,35 @@ namespace uav {
 Reading parse_reading(std::string_view text) {
   if (text == "paper") return Reading::paper;
   if (text == "robust") return Reading::robust;
+  if (text == "proactive") return Reading::proactive;
+  if (text == "constrained") return Reading::constrained;
   throw std::invalid_argument("control.reading = \"" + std::string(text) +
-                              "\": must be \"paper\" (the printed equations) or \"robust\" (the project's departures)");
+                              "\": must be \"paper\" (the printed equations), \"robust\" (the project's departures), "
+                              "\"proactive\" (robust, anticipating the crowd) or \"constrained\" (robust, holding the "
+                              "paper's separation and backhaul constraints)");
 }
 
-const char* to_string(Reading reading) { return reading == Reading::paper ? "paper" : "robust"; }
+const char* to_string(Reading reading) {
+  switch (reading) {
+    case Reading::paper: return "paper";
+    case Reading::robust: return "robust";
+    case Reading::proactive: return "proactive";
+    case Reading::constrained: return "constrained";
+  }
+  return "paper";
+}
+
+AnticipationPredictor parse_anticipation_predictor(std::string_view text) {
+  if (text == "plan") return AnticipationPredictor::plan;
+  if (text == "velocity") return AnticipationPredictor::velocity;
+  throw std::invalid_argument("control.anticipation_predictor = \"" + std::string(text) +
+                              "\": must be \"plan\" (the source's plan: SUMO's remaining walk) or \"velocity\" "
+                              "(each person's recent velocity)");
+}
+
+const char* to_string(AnticipationPredictor predictor) {
+  return predictor == AnticipationPredictor::velocity ? "velocity" : "plan";
+}
 
 void ControlParams::validate() const {
   using namespace detail;
@@ -26,6 +50,7 @@ void ControlParams::validate() const {
   check_range("control.c1", c1, 0.0, 1e6);
   check_range("control.separation_barrier_mps2", separation_barrier_mps2, 0.0, 1e6);
   check_range("control.lattice_range_m", lattice_range_m, 0.0, 1e5);
+  check_range("control.anticipation_s", anticipation_s, 0.0, 120.0);
 }
 
 }  // namespace uav

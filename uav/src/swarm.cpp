@@ -69,6 +69,8 @@ void apply_reading(Reading reading, SwarmParams& params) {
   cs.keep_regular_coverage = paper_switching.keep_regular_coverage;
   cs.release_idle_channels = paper_switching.release_idle_channels;
   params.fleet.overflow_to_next_uav = FleetParams{}.overflow_to_next_uav;
+  c.anticipation_s = paper_control.anticipation_s;
+  c.anticipation_predictor = paper_control.anticipation_predictor;
   if (reading == Reading::paper) return;
   // robust: each departure's reason and measured effect is in docs/model.md ("The robust reading").
   // robust keeps the paper's repulsion weight, σ_ε, Algorithm 1's per-user clock and attracts only
@@ -85,6 +87,15 @@ void apply_reading(Reading reading, SwarmParams& params) {
   cs.reach_horizon_s = 30.0;
   cs.keep_regular_coverage = true;
   params.fleet.overflow_to_next_uav = true;
+  if (reading == Reading::proactive) {
+    // proactive: robust, its user terms evaluated where each user will be (docs/model.md, "Anticipation").
+    c.anticipation_s = 10.0;
+    c.anticipation_predictor = AnticipationPredictor::plan;
+  }
+  if (reading == Reading::constrained) {
+    // constrained: robust, holding d and the backhaul as hard constraints (docs/model.md, "The
+    // constrained reading").
+  }
 }
 
 StageTimes& StageTimes::operator+=(const StageTimes& other) {

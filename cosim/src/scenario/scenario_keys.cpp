@@ -292,7 +292,7 @@ const std::vector<Binding>& bindings() {
                  [](Scenario& s, const toml::node& n, const std::string& w) { s.swarm.control.mode = read_text(n, w, "control", "mode"); },
                  [](const Scenario& s) { return json(s.swarm.control.mode); }});
     b.push_back(choice("control", "reading",
-                       "\"paper\" (every choice below as the paper prints it) or \"robust\" (the project's recommended departures, docs/model.md). Read first: the individual choice keys below override it.",
+                       "\"paper\" (every choice below as the paper prints it), \"robust\" (the project's recommended departures, docs/model.md), \"proactive\" (robust with anticipation_s set: the user terms look ahead along each person's SUMO plan) or \"constrained\" (robust holding the minimum separation and the backhaul as hard constraints). Read first: the individual choice keys below override it.",
                        [](Scenario& s) -> uav::Reading& { return s.swarm.control.reading; },
                        [](const std::string& t) { return uav::parse_reading(t); },
                        [](uav::Reading r) { return uav::to_string(r); }));
@@ -308,6 +308,14 @@ const std::vector<Binding>& bindings() {
     b.push_back(real("control", "lattice_range_m", "m",
                      "Interaction range of the lattice and velocity consensus, 0 or > min_separation_m; 0 = uav.comm_range_m (the paper). Olfati-Saber's lattices use about 1.2 × d.",
                      [](Scenario& s) -> double& { return s.swarm.control.lattice_range_m; }));
+    b.push_back(real("control", "anticipation_s", "s",
+                     "T: every controller's user terms look where each user is predicted to be T ahead (association and rates stay at the present); valid with every mode; 0 = off (the paper), [0, 120].",
+                     [](Scenario& s) -> double& { return s.swarm.control.anticipation_s; }));
+    b.push_back(choice("control", "anticipation_predictor",
+                       "How T ahead is predicted: \"plan\" (the source's plan: the rest of each person's SUMO walk along the lane shapes at its speed; fixed users fall back to velocity) or \"velocity\" (each person's recent velocity, extrapolated). SUMO's plans are read only when anticipation_s > 0.",
+                       [](Scenario& s) -> uav::AnticipationPredictor& { return s.swarm.control.anticipation_predictor; },
+                       [](const std::string& t) { return uav::parse_anticipation_predictor(t); },
+                       [](uav::AnticipationPredictor p) { return uav::to_string(p); }));
     b.push_back(real("control", "switch_interval_s", "s", "τ of Algorithm 1: the window of each premium user's mean rate (per_user), or the time without improvement before a switch (per_uav), (0, 1e6].",
                      [](Scenario& s) -> double& { return s.swarm.channel_switching.switch_interval_s; }));
     b.push_back(choice("control", "switch_clock",

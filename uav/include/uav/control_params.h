@@ -15,10 +15,21 @@
 
 namespace uav {
 
-/// A named set of the model's choices: the paper as printed, or the project's recommended departures.
-enum class Reading { paper, robust };
-Reading parse_reading(std::string_view text);  ///< "paper" | "robust"
+/// A named set of the model's choices: the paper as printed, the project's recommended departures
+/// (robust), those plus anticipation of the crowd (proactive), or plus the paper's constraints held
+/// as hard constraints (constrained). apply_reading (swarm.h) defines each.
+enum class Reading { paper, robust, proactive, constrained };
+Reading parse_reading(std::string_view text);  ///< "paper" | "robust" | "proactive" | "constrained"
 const char* to_string(Reading reading);
+
+/// Where a controller's user terms look when control.anticipation_s > 0 (Users::predicted_positions_m).
+enum class AnticipationPredictor {
+  plan,      ///< The person source's own prediction (SUMO: the rest of the walk along the lane shapes);
+             ///< sources without plans (fixed users) fall back to velocity.
+  velocity,  ///< Every source: the person's recent velocity, extrapolated in a straight line.
+};
+AnticipationPredictor parse_anticipation_predictor(std::string_view text);  ///< "plan" | "velocity"
+const char* to_string(AnticipationPredictor predictor);
 
 /// The value of one controller key: a boolean, an integer, a real or a text (also paths, resolved by
 /// the scenario loader, and tables, carried as JSON text).
@@ -40,6 +51,12 @@ struct ControlParams {
                                          ///< (the paper's lattice alone).
   double lattice_range_m = 0.0;  ///< r of N_i, α_h and g_i [m], [0, 1e5]; 0 = the communication range
                                  ///< (the paper). Olfati-Saber's lattices use ≈ 1.2·d.
+  /// T [s], [0, 120]: the controller's user terms are evaluated where each user is predicted to be T
+  /// ahead (Users::predicted_positions_m, filled by the co-simulation); association and rates stay at
+  /// the users' present positions. 0 = off (the paper: the controller reacts to where users are).
+  /// Valid with every mode; a controller that reads only Users::positions_m ignores it.
+  double anticipation_s = 0.0;
+  AnticipationPredictor anticipation_predictor = AnticipationPredictor::plan;  ///< How T ahead is predicted.
   /// The values given for controllers' own keys that are not fields of a built-in controller's
   /// parameters: controller name → key → value ([control.<name>] of the scenario). Values are checked
   /// against the keys' declarations by SwarmParams::validate; undeclared keys are refused there.
