@@ -10,4 +10,8 @@ if(UAVCOSIM_BUILD_COSIM)
   find_package(SUMO REQUIRED CONFIG PATHS /usr/share/sumo/cmake)
   add_executable(sumo_floor ${CMAKE_CURRENT_SOURCE_DIR}/sumo_floor.cpp)
   target_link_libraries(sumo_floor PRIVATE SUMO::libsumocpp)
+  # How far the anticipation's predictions land from the truth (prediction_error.cpp,
+  # scripts/prediction-error.sh): the co-simulation's own person sources, no swarm.
+  add_executable(prediction_error ${CMAKE_CURRENT_SOURCE_DIR}/prediction_error.cpp)
+  target_link_libraries(prediction_error PRIVATE cosim uavcosim_warnings)
 endif()

@@ -39,7 +39,7 @@ if(UAVCOSIM_BUILD_COSIM)
     # Leak detection is off for these: SUMO itself leaks 1-3 KB of xerces/ICU memory at every load
     # (seen under ASan, none of it ours); address and UB errors still fail the tests.
     # One discovery per label group (a gtest filter of suite names each).
-    set(unit_suites "CrowdDocuments.*:SumoSchema.*:TomlGuard.*")
+    set(unit_suites "CrowdDocuments.*:SumoSchema.*:TomlGuard.*:WalkPath.*:ChainLanes.*:VelocityPredictor.*")
     set(gui_suites "GuiRun.*")
     set(sweep_suites "Sweep*.*:Collect.*")
     gtest_discover_tests(cosim_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${unit_suites}"

@@ -140,6 +140,13 @@ ControlView Swarm::view() const {
 void Swarm::evaluate(const Users& users, double now_s, double users_time_s) {
   if (!std::isfinite(now_s) || !std::isfinite(users_time_s))
     throw std::invalid_argument("Swarm::evaluate: times must be finite");
+  // A prediction, when there is one, is a column per user (API misuse otherwise: the caller fills it).
+  if (users.predicted_positions_m.cols() != 0 && users.predicted_positions_m.cols() != users.positions_m.cols())
+    throw std::invalid_argument("Swarm::evaluate: users.predicted_positions_m has " +
+                                std::to_string(users.predicted_positions_m.cols()) + " columns for " +
+                                std::to_string(users.size()) + " users (empty or one per user)");
+  if (!users.predicted_positions_m.allFinite())
+    throw std::invalid_argument("Swarm::evaluate: users.predicted_positions_m holds a non-finite position");
   last_times_ = {};
   auto start = Clock::now();
   associate(users, state_, params_.fleet, association_, params_.threads);

@@ -7,6 +7,8 @@
 /// vType's `qos.class` and optional `qos.target_mbps` params, cached per vType).
 
 #include "cosim/person_source.h"
+#include "cosim/velocity_predictor.h"
+#include "uav/control_params.h"
 #include "uav/types.h"
 
 #include <cstddef>
@@ -33,6 +35,15 @@ class Crowd {
  public:
   /// Throws std::invalid_argument unless both default targets are finite and > 0.
   explicit Crowd(QosTargets targets);
+
+  /// From the next update on, fills users().predicted_positions_m with where each person will be
+  /// `horizon_s` [s] ahead (control.anticipation_s; 0: no prediction, the default): with `plan`, the
+  /// source's own prediction where it has plans (PersonSource::predict_persons), else, and with
+  /// `velocity`, each person's smoothed velocity (velocity_predictor.h). Throws std::invalid_argument
+  /// for a negative or non-finite horizon.
+  void set_anticipation(double horizon_s, uav::AnticipationPredictor predictor);
+  /// The predictor the last update used: "plan", "velocity", or "" (no prediction).
+  [[nodiscard]] const char* predictor_used() const { return predictor_used_; }
 
   /// Reads the walking persons from `source` and rebuilds the dense snapshot.
   /// Throws std::runtime_error naming the vType when its `qos.class` is neither "premium" nor
@@ -61,6 +72,7 @@ class Crowd {
   };
 
   void merge_sorted(PersonSource& source);
+  void predict(PersonSource& source);
   void update_by_lookup(PersonSource& source);
   const Known& admit(PersonSource& source, const std::string& id);
   PersonQos resolve_type(PersonSource& source, const std::string& type_id);
@@ -77,6 +89,10 @@ class Crowd {
   // Invariant after each update: the keys are exactly ids_ (persons that left are erased).
   std::unordered_map<std::string, Known> known_;           // person id -> state
   std::unordered_map<std::string, PersonQos> type_cache_;  // vType id -> QoS
+  double horizon_s_ = 0.0;
+  uav::AnticipationPredictor predictor_ = uav::AnticipationPredictor::plan;
+  VelocityPredictor velocity_;
+  const char* predictor_used_ = "";
   long update_counter_ = 0;
   long total_seen_ = 0;
   int joined_last_ = 0;

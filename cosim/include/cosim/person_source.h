@@ -70,6 +70,19 @@ class PersonSource {
   /// A `<param key=… value=…/>` of a vType, or nullopt when the type has no such param.
   [[nodiscard]] virtual std::optional<std::string> type_parameter(const std::string& type_id,
                                                                   const std::string& key) = 0;
+  /// Where each person of `ids` (those read_persons() just gave, standing at `positions_m`) is predicted to
+  /// be `horizon_s` [s] ahead, from what the source knows of their plans, into `predicted_m` (2 x n, the
+  /// order of `ids`). Returns false and writes nothing when the source has no plans (fixed users), the
+  /// default; the caller then predicts from velocities (velocity_predictor.h). The SUMO sources walk the
+  /// rest of each person's current walk along its lanes' shapes at the person's present speed
+  /// (walk_path.h): a person that arrives within T stays at its arrival position, and a person in a
+  /// stage that is not a walk (waiting, riding) is predicted where it is. Called only when
+  /// control.anticipation_s > 0: it costs a SUMO call per person and step, and reads each walk once.
+  virtual bool predict_persons(double /*horizon_s*/, const std::vector<std::string>& /*ids*/,
+                               const Eigen::Matrix2Xd& /*positions_m*/, Eigen::Matrix2Xd& /*predicted_m*/) {
+    return false;
+  }
+
   /// e.g. "SUMO 1.15.0".
   [[nodiscard]] virtual std::string version() const = 0;
 

@@ -77,6 +77,13 @@ PYBIND11_EMBEDDED_MODULE(_uavcosim, m) {
                              })
       .def_property_readonly("user_position_m",
                              [state, matrix](const py::object& self) { return matrix(state(self).view->users.positions_m, self); })
+      // control.anticipation_s: where each user is predicted to be T ahead (the present position without).
+      .def_property_readonly("user_anticipated_position_m",
+                             [state, matrix](const py::object& self) {
+                               return matrix(state(self).view->users.anticipated_positions_m(), self);
+                             })
+      .def_property_readonly("anticipation_s",
+                             [state](const py::object& self) { return state(self).view->users.prediction_horizon_s; })
       .def_property_readonly("user_key",
                              [state, vector](const py::object& self) {
                                StateView& s = state(self);

@@ -417,6 +417,7 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
                   {"link_budget", link_budget_report(scenario)}};
   try {
     Crowd crowd(scenario.qos);
+    crowd.set_anticipation(scenario.swarm.control.anticipation_s, scenario.swarm.control.anticipation_predictor);
     const double step_s = source.step_length_s();
     // Warm-up: SUMO alone, so a city that starts empty holds its crowd when the swarm starts.
     const long warmup_steps = std::lround(scenario.run.warmup_s / step_s);
@@ -512,6 +513,10 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     summary["steps"] = total_steps;
     summary["end_time_s"] = source.time_s();  // before finish_view, which may step SUMO on
     summary["persons_seen"] = crowd.total_seen();
+    // Which predictor the user terms looked through (config.control has what was asked for): "plan"
+    // only where the source had plans, else "velocity"; null without anticipation.
+    summary["anticipation_predictor_used"] =
+        *crowd.predictor_used() == '\0' ? json(nullptr) : json(crowd.predictor_used());
     if (view_request.swarm) {
       const auto drawing = Clock::now();
       (void)views.take(shown);  // else `shown` already is the last view published

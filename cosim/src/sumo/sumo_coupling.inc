@@ -39,7 +39,12 @@
 #include <fmt/format.h>
 
 #include "cosim/person_source.h"
+#include "cosim/walk_path.h"
 #include "sumo/sumo_common.h"
+
+#include <cmath>
+#include <limits>
+#include <unordered_map>
 
 namespace cosim {
 namespace {
@@ -112,6 +117,31 @@ class SumoCoupling : public PersonSource {
     return value;
   }
 
+  bool predict_persons(double horizon_s, const std::vector<std::string>& ids, const Eigen::Matrix2Xd& positions_m,
+                       Eigen::Matrix2Xd& predicted_m) override {
+    call("predicting persons from their plans", [&] {
+      const auto n = static_cast<Eigen::Index>(ids.size());
+      predicted_m.resize(2, n);
+      ++prediction_round_;
+      const double now_s = sumo_api::Simulation::getTime();
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const std::string& id = ids[static_cast<std::size_t>(i)];
+        const Eigen::Vector2d x = positions_m.col(i);
+        PersonPlan& plan = plans_[id];
+        plan.round = prediction_round_;
+        // A new stage (SUMO counts the stages left) means a new walk, a wait, or neither: read it once.
+        const int remaining = sumo_api::Person::getRemainingStages(id);
+        if (!plan.read || plan.remaining_stages != remaining) read_plan(id, remaining, now_s, x, plan);
+        predicted_m.col(i) = plan.walking ? predict_walking(id, x, now_s, horizon_s, plan)
+                                          : predict_waiting(x, now_s, horizon_s, plan);
+      }
+      // Forget the plans of persons that left (the cache stays the size of the crowd).
+      if (plans_.size() > ids.size())
+        std::erase_if(plans_, [&](const auto& entry) { return entry.second.round != prediction_round_; });
+    });
+    return true;
+  }
+
   [[nodiscard]] std::string version() const override {
     return call("getVersion", [] { return sumo_api::Simulation::getVersion().second; });
   }
@@ -122,6 +152,11 @@ class SumoCoupling : public PersonSource {
   /// Once SUMO has loaded: reads its step length.
   void loaded() {
     step_length_s_ = call("getDeltaT", [] { return sumo_api::Simulation::getDeltaT(); });
+    // SUMO's nonInteracting walkers cross a junction in no time, the striping ones walk its walking area.
+    try {
+      if (sumo_api::Simulation::getOption("pedestrian.model") == "nonInteracting") crossing_ = JunctionCrossing::instant;
+    } catch (const std::exception&) {  // NOLINT(bugprone-empty-catch): an older SUMO; straight is the default
+    }
   }
 
   /// Closes the simulation, ignoring SUMO's complaints (closing an unloaded libsumo may throw; a dead
@@ -180,8 +215,112 @@ class SumoCoupling : public PersonSource {
     }
   }
 
+  // predict_persons(): each person's current stage, read when it changes. A walk is a path (walk_path.h);
+  // a wait of known duration followed by a walk keeps that walk's path, to walk on when the wait ends.
+  struct PersonPlan {
+    bool read = false;
+    int remaining_stages = -1;
+    bool walking = false;     // the current stage is a walk along `path`
+    WalkPath path;            // walking: the walk; waiting: the walk after the wait (empty: none)
+    double wait_ends_s = 0.0; // waiting: when the wait ends [s] (infinite when SUMO gives no duration)
+    double along_m = 0.0;     // walking: where on the path the person was last located [m] …
+    double time_s = 0.0;      // … and when [s]
+    bool has_speed = false;
+    double speed_mps = 0.0;   // the walking speed, smoothed progress along its walks [m/s]
+    long round = 0;           // the last prediction round that saw the person
+  };
+  static constexpr double kBackWindowM = 2.0;     // a located person is searched from 2 m behind …
+  static constexpr double kAheadWindowM = 25.0;   // … to 25 m ahead of where it was last located
+  static constexpr double kLostM = 15.0;          // farther from the window than this: search the whole walk
+  static constexpr double kSpeedSmoothingS = 1.0; // τ of the walking speed's exponential average [s]
+
+  Eigen::Vector2d predict_walking(const std::string& id, const Eigen::Vector2d& x, double now_s, double horizon_s,
+                                  PersonPlan& plan) {
+    // Locate the person near where it was (it walked at most a few metres since): a search of the whole
+    // walk could jump to a later pass of the same spot. Lost (far from the window): search it all.
+    WalkPath::Place place = plan.path.project(x, plan.along_m - kBackWindowM, plan.along_m + kAheadWindowM);
+    if (place.distance_m > kLostM) place = plan.path.project(x);
+    // The walking speed is the person's progress along its walk, smoothed over kSpeedSmoothingS: SUMO's
+    // momentary speed swings while a striping walker dodges others (with it, the mean error at T = 10 s
+    // on the parade was twice as large, docs/model.md). A person first seen walking starts from SUMO's speed.
+    if (!plan.has_speed) {
+      plan.speed_mps = std::max(sumo_api::Person::getSpeed(id), 0.0);
+      plan.has_speed = true;
+    } else if (now_s > plan.time_s) {
+      const double dt = now_s - plan.time_s;
+      const double measured = std::max(place.along_m - plan.along_m, 0.0) / dt;
+      plan.speed_mps += (1.0 - std::exp(-dt / kSpeedSmoothingS)) * (measured - plan.speed_mps);
+    }
+    plan.along_m = place.along_m;
+    plan.time_s = now_s;
+    return plan.path.at(place.along_m + plan.speed_mps * horizon_s, place.lateral_m);
+  }
+
+  // A waiting person stays where it is until its wait ends, then walks the next walk at its last walking
+  // speed; any other stage (riding, or a wait of unknown length) stays where it is.
+  static Eigen::Vector2d predict_waiting(const Eigen::Vector2d& x, double now_s, double horizon_s, const PersonPlan& plan) {
+    const double walk_s = now_s + horizon_s - plan.wait_ends_s;
+    if (plan.path.empty() || !plan.has_speed || !(walk_s > 0.0)) return x;
+    return plan.path.at(plan.speed_mps * walk_s);
+  }
+
+  void read_plan(const std::string& id, int remaining, double now_s, const Eigen::Vector2d& x, PersonPlan& plan) {
+    plan.read = true;
+    plan.remaining_stages = remaining;
+    plan.walking = false;
+    plan.path = WalkPath();
+    plan.wait_ends_s = std::numeric_limits<double>::infinity();
+    const libsumo::TraCIStage stage = sumo_api::Person::getStage(id, 0);
+    if (stage.type == libsumo::STAGE_WALKING) {
+      plan.path = walk_of(stage);
+      plan.walking = !plan.path.empty();
+      if (plan.walking) plan.along_m = plan.path.project(x).along_m;
+      plan.time_s = now_s;
+      return;
+    }
+    // A stop's duration is the stage's travelTime; the wait is first seen at most a step after it began.
+    if (stage.type != libsumo::STAGE_WAITING || remaining < 2) return;
+    if (stage.travelTime != libsumo::INVALID_DOUBLE_VALUE && stage.travelTime >= 0.0) plan.wait_ends_s = now_s + stage.travelTime;
+    const libsumo::TraCIStage next = sumo_api::Person::getStage(id, 1);
+    if (next.type == libsumo::STAGE_WALKING) plan.path = walk_of(next);
+  }
+
+  // A walking stage's path along its edges' pedestrian lanes, from its departPos to its arrivalPos.
+  WalkPath walk_of(const libsumo::TraCIStage& stage) {
+    if (stage.edges.empty()) return {};
+    std::vector<LaneShape> lanes;
+    lanes.reserve(stage.edges.size());
+    for (const std::string& edge : stage.edges) lanes.push_back(pedestrian_lane_shape(edge));
+    const double depart = stage.departPos == libsumo::INVALID_DOUBLE_VALUE ? 0.0 : stage.departPos;
+    // No arrival position given: the walk ends at its last lane's end (chain_lanes clamps to the lane).
+    const double arrival = stage.arrivalPos == libsumo::INVALID_DOUBLE_VALUE ? 1e300 : stage.arrivalPos;
+    return chain_lanes(lanes, depart, arrival, crossing_);
+  }
+
+  // The shape of the edge's first lane that pedestrians may use (SUMO puts the sidewalk first), cached.
+  const LaneShape& pedestrian_lane_shape(const std::string& edge) {
+    auto [it, added] = lane_shapes_.try_emplace(edge);
+    if (!added) return it->second;
+    const int lanes = sumo_api::Edge::getLaneNumber(edge);
+    std::string lane = edge + "_0";
+    for (int k = 0; k < lanes; ++k) {
+      const std::string candidate = edge + "_" + std::to_string(k);
+      const std::vector<std::string> allowed = sumo_api::Lane::getAllowed(candidate);
+      if (allowed.empty() || std::find(allowed.begin(), allowed.end(), "pedestrian") != allowed.end()) {
+        lane = candidate;
+        break;
+      }
+    }
+    for (const libsumo::TraCIPosition& p : sumo_api::Lane::getShape(lane).value) it->second.emplace_back(p.x, p.y);
+    return it->second;
+  }
+
   Reading reading_;
   double step_length_s_ = 0.0;
+  std::unordered_map<std::string, PersonPlan> plans_;
+  std::unordered_map<std::string, LaneShape> lane_shapes_;
+  JunctionCrossing crossing_ = JunctionCrossing::straight;
+  long prediction_round_ = 0;
   std::vector<std::string> in_simulation_;  // Reading::departed: the persons in the simulation, id order
   std::vector<std::string> merged_;
 };

@@ -14,6 +14,7 @@
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 #include <system_error>
 #include <utility>
@@ -68,6 +69,31 @@ void Crowd::update(PersonSource& source) {
   } else {
     update_by_lookup(source);
   }
+  predict(source);
+}
+
+void Crowd::set_anticipation(double horizon_s, uav::AnticipationPredictor predictor) {
+  if (!(horizon_s >= 0.0) || !std::isfinite(horizon_s))
+    throw std::invalid_argument("control.anticipation_s = " + std::to_string(horizon_s) + ": must be >= 0 s");
+  horizon_s_ = horizon_s;
+  predictor_ = predictor;
+}
+
+// After the ids are mapped: the velocity predictor follows users by their stable ids.
+void Crowd::predict(PersonSource& source) {
+  users_.prediction_horizon_s = horizon_s_;
+  predictor_used_ = "";
+  if (!(horizon_s_ > 0.0)) {
+    users_.predicted_positions_m.resize(2, 0);
+    return;
+  }
+  if (predictor_ == uav::AnticipationPredictor::plan &&
+      source.predict_persons(horizon_s_, ids_, users_.positions_m, users_.predicted_positions_m)) {
+    predictor_used_ = "plan";
+    return;
+  }
+  velocity_.update(users_, source.time_s(), horizon_s_, users_.predicted_positions_m);
+  predictor_used_ = "velocity";
 }
 
 // SUMO lists persons in id order (its person table is a std::map), and from one step to the next the list

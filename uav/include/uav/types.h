@@ -26,9 +26,20 @@ struct Users {
   /// n identities that stay with a user from step to step while indices shift as users come and go
   /// (what per-user memory, Algorithm 1's mean rate, is keyed on). Empty: the index is the identity.
   std::vector<std::uint64_t> ids;
+  /// 2 x n positions [m] where each user is predicted to be `prediction_horizon_s` after it stood at
+  /// positions_m (control.anticipation_s; the co-simulation fills it from the person source's plans or
+  /// the users' velocities). Empty: no prediction (anticipation off, the paper).
+  Eigen::Matrix2Xd predicted_positions_m;
+  double prediction_horizon_s = 0.0;  ///< T of predicted_positions_m [s], ≥ 0; 0 when there is none.
 
   /// Number of users n.
   [[nodiscard]] int size() const { return static_cast<int>(positions_m.cols()); }
+  /// Where a controller's user terms look: predicted_positions_m when there is a prediction, else
+  /// positions_m. Association and rates always use positions_m (a user is served where it is).
+  [[nodiscard]] const Eigen::Matrix2Xd& anticipated_positions_m() const {
+    return predicted_positions_m.cols() == positions_m.cols() && positions_m.cols() > 0 ? predicted_positions_m
+                                                                                         : positions_m;
+  }
 };
 
 }  // namespace uav

@@ -37,7 +37,8 @@ void FlockingController::control(const ControlView& view, ControlTerms& out) {
     for (int i = 0; i < s.size(); ++i)
       if (s.alive[static_cast<std::size_t>(i)]) out.incentive.col(i) = -k_gamma * s.velocities_mps.col(i);
   } else {
-    const Eigen::Vector2d centroid = view.users.positions_m.rowwise().mean();
+    // The γ-agent at the users' anticipated centroid (control.anticipation_s; the present one without).
+    const Eigen::Vector2d centroid = view.users.anticipated_positions_m().rowwise().mean();
     for (int i = 0; i < s.size(); ++i) {
       if (!s.alive[static_cast<std::size_t>(i)]) continue;
       const Eigen::Vector2d z = s.positions_m.col(i) - centroid;

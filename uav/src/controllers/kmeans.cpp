@@ -19,7 +19,14 @@ void KmeansController::choose_channels(const ControlView& view, std::vector<Chan
   const int alive = state.alive_count();
   // 1e-9 s: times are sums of steps in floating point.
   if (placement_ && view.time_s < next_replan_s_ - 1e-9 && alive == placement_alive_) return;
-  placement_ = plan_kmeans(view.users, state, view.fleet, view.radio.channels);
+  // Planned on where the users will be (control.anticipation_s): a copy with the predicted positions.
+  if (view.users.predicted_positions_m.cols() > 0) {
+    Users ahead = view.users;
+    ahead.positions_m = view.users.predicted_positions_m;
+    placement_ = plan_kmeans(ahead, state, view.fleet, view.radio.channels);
+  } else {
+    placement_ = plan_kmeans(view.users, state, view.fleet, view.radio.channels);
+  }
   next_replan_s_ = view.time_s + params_.replan_interval_s;
   placement_alive_ = alive;
   for (int i = 0; i < state.size(); ++i) {

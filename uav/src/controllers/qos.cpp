@@ -86,19 +86,22 @@ namespace {
 // UAVs on a private channel, which only premium users may use).
 struct UnservedUsers {
   SpatialGrid any, premium;
+  // At the users' anticipated positions (Users::anticipated_positions_m): a seeking UAV flies to where
+  // its user will be.
   UnservedUsers(const ControlView& in, double cell_m) {
+    const Eigen::Matrix2Xd& at = in.users.anticipated_positions_m();
     std::vector<int> ids, premium_ids;
     std::vector<double> xs, ys, premium_xs, premium_ys;
     for (int k = 0; k < in.users.size(); ++k) {
       const auto u = static_cast<std::size_t>(k);
       if (in.association.serving_uav[u] >= 0) continue;
       ids.push_back(k);
-      xs.push_back(in.users.positions_m(0, k));
-      ys.push_back(in.users.positions_m(1, k));
+      xs.push_back(at(0, k));
+      ys.push_back(at(1, k));
       if (in.users.classes[u] != UserClass::premium) continue;
       premium_ids.push_back(k);
-      premium_xs.push_back(in.users.positions_m(0, k));
-      premium_ys.push_back(in.users.positions_m(1, k));
+      premium_xs.push_back(at(0, k));
+      premium_ys.push_back(at(1, k));
     }
     any.build(xs, ys, ids, cell_m);
     premium.build(premium_xs, premium_ys, premium_ids, cell_m);
@@ -125,6 +128,9 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
   const int threads = in.threads;
   const SwarmState& s = in.state;
   const Users& users = in.users;
+  // The user terms are evaluated where each user will be (control.anticipation_s; its present position
+  // when there is no prediction); who serves whom and the rates stay those of the present.
+  const Eigen::Matrix2Xd& user_at_m = users.anticipated_positions_m();
   const int m = s.size();
   const int n = users.size();
   const double range_sq = fleet.comm_range_m * fleet.comm_range_m - fleet.altitude_m * fleet.altitude_m;
@@ -168,7 +174,7 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     p.count.assign(static_cast<std::size_t>(m), 0);
     for (int k = begin; k < end; ++k) {
       const auto u = static_cast<std::size_t>(k);
-      const Eigen::Vector2d x = users.positions_m.col(k);
+      const Eigen::Vector2d x = user_at_m.col(k);
       const bool premium = users.classes[u] == UserClass::premium;
       const double rate_mbps = in.qos.rate_mbps[u];
       const double target_mbps = users.target_rate_mbps[u];
@@ -239,7 +245,7 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     if (!unserved) unserved.emplace(in, cell_m);
     const int target = nearest_unserved_user(in, *unserved, i);
     if (target < 0) continue;
-    const Eigen::Vector2d z = users.positions_m.col(target) - s.positions_m.col(i);
+    const Eigen::Vector2d z = user_at_m.col(target) - s.positions_m.col(i);
     const Eigen::Vector2d desired_mps = qos.seek_speed_mps * z / std::sqrt(z.squaredNorm() + slow_m * slow_m);
     out.incentive.col(i) = qos.seek_gain_per_s * (desired_mps - s.velocities_mps.col(i));
     out.seeking[static_cast<std::size_t>(i)] = 1;
