@@ -246,6 +246,18 @@ TEST(Swarm, AdvanceWithoutEvaluateIsRefused) {
   EXPECT_THROW(swarm.advance(0.0), std::invalid_argument);
 }
 
+TEST(Swarm, APredictionOfAnotherSizeOrNotFiniteIsRefused) {
+  Swarm swarm(SwarmParams{}, make_state({{0, 0}}));
+  Users users = first_experiment_users();
+  users.predicted_positions_m = Eigen::Matrix2Xd::Zero(2, 2);  // 3 users
+  EXPECT_THROW(swarm.evaluate(users, 0.0), std::invalid_argument);
+  users.predicted_positions_m = Eigen::Matrix2Xd::Zero(2, 3);
+  users.predicted_positions_m(0, 1) = NAN;
+  EXPECT_THROW(swarm.evaluate(users, 0.0), std::invalid_argument);
+  users.predicted_positions_m(0, 1) = 5.0;
+  EXPECT_NO_THROW(swarm.evaluate(users, 0.0));
+}
+
 TEST(Swarm, RefusesBadParametersAndStatesNamingThem) {
   auto message_of = [](SwarmParams params, SwarmState state) {
     try {

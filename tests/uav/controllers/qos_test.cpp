@@ -165,3 +165,46 @@ TEST(Seek, AnIdleUavFliesTowardTheNearestUnservedUserItCouldServe) {
 
 }  // namespace
 }  // namespace uav
+
+namespace uav {
+namespace {
+
+using namespace testing;
+
+// control.anticipation_s: the user terms look where the users will be; the same frozen step with the two
+// users predicted where the other one stands swaps the two attractions' directions exactly.
+TEST(Anticipation, TheUserTermsAreEvaluatedAtThePredictedPositions) {
+  const SwarmParams control;
+  Frozen f = one_uav_two_users(20.0);
+  const ControlTerms present = controls_of(f, control);
+  f.users.predicted_positions_m = Eigen::Matrix2Xd(2, 2);
+  f.users.predicted_positions_m << 0, 100,  //
+      100, 0;                               // premium predicted at (0, 100), regular at (100, 0)
+  f.users.prediction_horizon_s = 10.0;
+  const ControlTerms ahead = controls_of(f, control);
+  EXPECT_NEAR(ahead.incentive(0, 0), present.incentive(1, 0) * 1.0, 1e-12);  // the regular's pull, now along x
+  EXPECT_NEAR(ahead.incentive(1, 0), present.incentive(0, 0) * 1.0, 1e-12);  // the premium's, now along y
+}
+
+TEST(Anticipation, AnIdleUavSeeksWhereItsUnservedUserWillBe) {
+  SwarmParams robust;
+  apply_reading(Reading::robust, robust);
+  Frozen f;
+  f.users = make_users({{1000, 0, R, 10}});
+  f.state = make_state({{0, 0}});
+  f.association.serving_uav = {-1};
+  f.association.nearest_uav = {-1};
+  f.association.candidates = {0};
+  f.association.served = {0};
+  f.qos.rate_mbps = {0.0};
+  f.qos.satisfied = {0};
+  f.users.predicted_positions_m = Eigen::Matrix2Xd(2, 1);
+  f.users.predicted_positions_m << 0, 1000;  // the user will be north of the UAV, not east
+  const ControlTerms t = controls_of(f, robust);
+  EXPECT_TRUE(t.seeking[0]);
+  EXPECT_NEAR(t.incentive(0, 0), 0.0, 1e-12);
+  EXPECT_GT(t.incentive(1, 0), 0.0);
+}
+
+}  // namespace
+}  // namespace uav
