@@ -77,9 +77,14 @@ WalkPath::Place WalkPath::project(const Eigen::Vector2d& point, double from_m, d
   to_m = std::clamp(to_m, from_m, length_m());
   Place best;
   double best_sq = std::numeric_limits<double>::infinity();
+  // Only the points and segments within the window: the first is found by bisection (a city walk has
+  // hundreds of points, and a person is located every step).
+  const auto first = static_cast<std::size_t>(
+      std::lower_bound(cumulative_m_.begin(), cumulative_m_.end(), from_m) - cumulative_m_.begin());
+  const std::size_t begin = first > 0 ? first - 1 : 0;
   // The path's points too (a path of one point, or pieces between jumps that are single points).
-  for (std::size_t k = 0; k < points_.size(); ++k) {
-    if (cumulative_m_[k] < from_m || cumulative_m_[k] > to_m) continue;
+  for (std::size_t k = begin; k < points_.size() && cumulative_m_[k] <= to_m; ++k) {
+    if (cumulative_m_[k] < from_m) continue;
     const double sq = (point - points_[k]).squaredNorm();
     if (sq < best_sq) {
       best_sq = sq;
@@ -88,9 +93,10 @@ WalkPath::Place WalkPath::project(const Eigen::Vector2d& point, double from_m, d
       best.lateral_m = 0.0;
     }
   }
-  for (std::size_t k = 1; k < points_.size(); ++k) {
+  for (std::size_t k = std::max<std::size_t>(begin, 1); k < points_.size(); ++k) {
     const double s0 = cumulative_m_[k - 1], s1 = cumulative_m_[k];
-    if (jump_[k] || s1 < from_m || s0 > to_m) continue;  // nobody walks a jump
+    if (s0 > to_m) break;
+    if (jump_[k] || s1 < from_m) continue;  // nobody walks a jump
     const Eigen::Vector2d a = points_[k - 1];
     const Eigen::Vector2d d = points_[k] - a;
     const double len = s1 - s0;
