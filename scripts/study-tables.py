@@ -24,6 +24,7 @@ from page_regions import fill_regions
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 CONTROLLERS = {("qos", "paper"): "paper (as printed)", ("qos", "robust"): "robust",
+               ("qos", "proactive"): "proactive", ("qos", "constrained"): "constrained",
                ("flocking", "paper"): "flocking", ("flocking_switching", "paper"): "flocking + switching",
                ("static", "paper"): "static", ("kmeans", "paper"): "kmeans (centralised)"}
 

@@ -379,14 +379,14 @@ TEST(SweepFiles, EveryShippedSweepPlansAndEachOfItsPointsLoads) {
                                                             {"rectangle-speed.sweep.toml", 60},
                                                             {"mobility.sweep.toml", 150},
                                                             {"reading-channels.sweep.toml", 50},
-                                                            {"speed.sweep.toml", 150},
-                                                            {"size.sweep.toml", 150},
-                                                            {"share.sweep.toml", 90},
-                                                            {"turn.sweep.toml", 30},
-                                                            {"split.sweep.toml", 30},
-                                                            {"city.sweep.toml", 30},
-                                                            {"gathering.sweep.toml", 120},
-                                                            {"gathering-walking.sweep.toml", 120},
+                                                            {"speed.sweep.toml", 200},
+                                                            {"size.sweep.toml", 200},
+                                                            {"share.sweep.toml", 120},
+                                                            {"turn.sweep.toml", 40},
+                                                            {"split.sweep.toml", 40},
+                                                            {"city.sweep.toml", 40},
+                                                            {"gathering.sweep.toml", 160},
+                                                            {"gathering-walking.sweep.toml", 160},
                                                             {"starve.sweep.toml", 40}};
   std::size_t found = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(testing::source_dir() / "routes")) {

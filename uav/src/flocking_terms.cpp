@@ -81,16 +81,8 @@ void lattice_and_consensus(const ControlView& view, const ControlParams& control
   const bool own_load = options.over_capacity_reading == OverCapacityReading::own_equation;
   // N_i from a spatial grid of the alive UAVs (spatial_grid.h): the candidates in the cells around q_i,
   // sorted by index so that f_i and g_i sum their terms in the same order as a scan of every UAV.
-  std::vector<int> alive;
-  std::vector<double> xs, ys;
-  for (int i = 0; i < m; ++i) {
-    if (!s.alive[static_cast<std::size_t>(i)]) continue;
-    alive.push_back(i);
-    xs.push_back(s.positions_m(0, i));
-    ys.push_back(s.positions_m(1, i));
-  }
   SpatialGrid grid;
-  grid.build(xs, ys, alive, std::max(lattice_range_m, 1.0));
+  build_uav_grid(grid, s, std::max(lattice_range_m, 1.0), [](int) { return true; });
   std::vector<int> near;
   for (int i = 0; i < m; ++i) {
     if (!s.alive[static_cast<std::size_t>(i)]) continue;

@@ -18,6 +18,8 @@
 ///
 /// Units: positions and sizes in metres, ground frame (types.h).
 
+#include "uav/state.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -164,5 +166,21 @@ class SpatialGrid {
   std::vector<int> ids_;
   std::vector<int> cell_of_;  // scratch: the cell of each input point
 };
+
+/// Builds `grid` over the alive UAVs of `state` that `keep(i)` accepts (ids: the UAV indices), with
+/// `cell_m` as in SpatialGrid::build: the lattice's neighbours (flocking_terms.cpp) and the qos
+/// controller's repulsion and spare-capacity sets are all built so.
+template <class Keep>
+void build_uav_grid(SpatialGrid& grid, const SwarmState& state, double cell_m, Keep&& keep) {
+  std::vector<int> ids;
+  std::vector<double> xs, ys;
+  for (int i = 0; i < state.size(); ++i) {
+    if (!state.alive[static_cast<std::size_t>(i)] || !keep(i)) continue;
+    ids.push_back(i);
+    xs.push_back(state.positions_m(0, i));
+    ys.push_back(state.positions_m(1, i));
+  }
+  grid.build(xs, ys, ids, cell_m);
+}
 
 }  // namespace uav

@@ -141,26 +141,15 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
   // Alive UAVs in a spatial grid (spatial_grid.h): a held-back user pushes only the UAVs within range
   // (with the co_channel set, only those on its serving channel), found in the cells around it; and the
   // alive UAVs with spare capacity in another, for unserved users to pull.
-  std::vector<int> alive;
-  std::vector<double> alive_x, alive_y;
-  std::vector<int> spare;
-  std::vector<double> spare_x, spare_y;
-  for (int i = 0; i < m; ++i) {
-    if (!s.alive[static_cast<std::size_t>(i)]) continue;
-    alive.push_back(i);
-    alive_x.push_back(s.positions_m(0, i));
-    alive_y.push_back(s.positions_m(1, i));
-    if (in.association.served[static_cast<std::size_t>(i)] < fleet.capacity) {
-      spare.push_back(i);
-      spare_x.push_back(s.positions_m(0, i));
-      spare_y.push_back(s.positions_m(1, i));
-    }
-  }
   const double range_m = std::sqrt(std::max(range_sq, 0.0));
   const double cell_m = std::max(range_m, 1.0);
   SpatialGrid alive_grid, spare_grid;
-  alive_grid.build(alive_x, alive_y, alive, cell_m);
-  spare_grid.build(spare_x, spare_y, spare, cell_m);
+  build_uav_grid(alive_grid, s, cell_m, [](int) { return true; });
+  build_uav_grid(spare_grid, s, cell_m,
+                 [&](int i) { return in.association.served[static_cast<std::size_t>(i)] < fleet.capacity; });
+  std::vector<int> alive;
+  for (int i = 0; i < m; ++i)
+    if (s.alive[static_cast<std::size_t>(i)]) alive.push_back(i);
 
   // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent).
   struct Partial {
