@@ -92,7 +92,8 @@ class Controller:
                                   ("uav_alive", (n,), "b"), ("uav_channel", (n,), "i"),
                                   ("user_position_m", (m, 2), "f"), ("user_key", (m,), "i"),
                                   ("user_premium", (m,), "b"), ("user_target_mbps", (m,), "f"),
-                                  ("user_rate_mbps", (m,), "f"), ("user_uav", (m,), "i")):
+                                  ("user_rate_mbps", (m,), "f"), ("user_uav", (m,), "i"),
+                                  ("user_anticipated_position_m", (m, 2), "f")):
             a = getattr(state, name)
             assert isinstance(a, np.ndarray) and a.shape == shape and a.dtype.kind == kind, (name, a.shape, a.dtype)
             assert not a.flags.writeable, name
@@ -101,6 +102,9 @@ class Controller:
             assert state.uav_position_m[1].tolist() == [100.0, 200.0], state.uav_position_m
             assert state.user_premium.sum() > 0 and not state.user_premium.all()
             assert len(set(state.user_key.tolist())) == m
+        # No control.anticipation_s: the anticipated positions are the present ones.
+        assert state.anticipation_s == 0.0
+        assert (state.user_anticipated_position_m == state.user_position_m).all()
         d = np.sqrt(((state.user_position_m - state.uav_position_m[0]) ** 2).sum(axis=1))
         near = state.users_in_range(0)
         assert near.tolist() == np.flatnonzero(d * d <= 300.0**2 - 100.0**2).tolist()
