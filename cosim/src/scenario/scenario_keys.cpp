@@ -296,7 +296,7 @@ const std::vector<Binding>& bindings() {
                        [](Scenario& s) -> uav::Reading& { return s.swarm.control.reading; },
                        [](const std::string& t) { return uav::parse_reading(t); },
                        [](uav::Reading r) { return uav::to_string(r); }));
-    b.push_back(real("control", "epsilon", "1/m", "σ-norm ε, (0, 1].", [](Scenario& s) -> double& { return s.swarm.control.epsilon; }));
+    b.push_back(real("control", "epsilon", "1/m²", "σ-norm ε (‖z‖_σ = (sqrt(1 + ε‖z‖²) − 1)/ε, so ε·‖z‖² is a number), (0, 1].", [](Scenario& s) -> double& { return s.swarm.control.epsilon; }));
     b.push_back(real("control", "a", "m/s²", "φ gain a (attraction) and gain of the over-capacity ramp, > 0, a <= b.", [](Scenario& s) -> double& { return s.swarm.control.a; }));
     b.push_back(real("control", "b", "m/s²", "φ gain b (repulsion), >= a.", [](Scenario& s) -> double& { return s.swarm.control.b; }));
     b.push_back(real("control", "bump_h", "-", "Bump function plateau h of Φ and the velocity consensus, (0, 1).", [](Scenario& s) -> double& { return s.swarm.control.bump_h; }));

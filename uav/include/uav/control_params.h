@@ -42,7 +42,7 @@ struct ControlParams {
                                     ///< paper), "flocking" (its baseline), "flocking_switching", "static", "kmeans", or a user's.
   Reading reading = Reading::paper;  ///< The preset the model choices started from (recorded; see
                                      ///< apply_reading in swarm.h). Changing it alone changes nothing.
-  double epsilon = 0.1;   ///< ε of the σ-norm [1/m], (0, 1].
+  double epsilon = 0.1;   ///< ε of the σ-norm [1/m²] (ε·‖z‖² is dimensionless), (0, 1].
   double a = 5.0;         ///< a of φ, also the over-capacity ramp's gain [m/s²], > 0, a ≤ b.
   double b = 5.0;         ///< b of φ [m/s²], ≥ a.
   double bump_h = 0.2;    ///< h of the bump α_h of Φ and g_i [-], (0, 1).
