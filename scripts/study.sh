@@ -8,7 +8,8 @@
 # From nothing, on the 2-core machine of docs/performance.md: 78 minutes (4,693 s) measured 2026-12-16 with
 # other builds and tests running beside it (34 minutes on an idle machine before this version's six
 # controllers, gatherings and 19-start first experiment); sections 2-5's tables (reading-study.py) are
-# 31 minutes of it.
+# 31 minutes of it. The four anticipation sweeps (issue 18) add about 19 minutes one run at a time
+# (measured 2026-12-19 with --jobs 1 and a build beside them).
 #   scripts/study.sh [OUT]        # default out/study; rerun to resume: a sweep folder and reading-study.py
 #                                 # reuse a complete run only of the same build (summary.json build_id) and
 #                                 # redo the others (after a rebuild: all of them, into the same OUT)
@@ -20,7 +21,11 @@ bin=${UAVCOSIM_BIN:-build/release/cosim/uavcosim}
 start=$(date +%s)
 sweeps=(routes/study/turn routes/study/split routes/study/share routes/study/speed routes/study/size
         routes/study/gathering routes/study/gathering-walking routes/paper/fig5 routes/paper/fig5-walking
-        routes/study/starve routes/study/city)
+        routes/study/starve routes/study/city
+        # Issue 18's anticipation study: four crowds built to break a reactive swarm, the robust and
+        # proactive readings against kmeans and flocking + switching (study-tables.py's "anticipation").
+        routes/study/anticipation-fast-turn routes/study/anticipation-stop-go routes/study/anticipation-split
+        routes/study/anticipation-braunschweig)
 for s in "${sweeps[@]}"; do
   name=$(basename "$s")
   t0=$(date +%s)

@@ -387,7 +387,11 @@ TEST(SweepFiles, EveryShippedSweepPlansAndEachOfItsPointsLoads) {
                                                             {"city.sweep.toml", 30},
                                                             {"gathering.sweep.toml", 120},
                                                             {"gathering-walking.sweep.toml", 120},
-                                                            {"starve.sweep.toml", 40}};
+                                                            {"starve.sweep.toml", 40},
+                                                            {"anticipation-fast-turn.sweep.toml", 20},
+                                                            {"anticipation-stop-go.sweep.toml", 20},
+                                                            {"anticipation-split.sweep.toml", 20},
+                                                            {"anticipation-braunschweig.sweep.toml", 20}};
   std::size_t found = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(testing::source_dir() / "routes")) {
     const std::string name = entry.path().filename().string();

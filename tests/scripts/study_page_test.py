@@ -120,5 +120,67 @@ class StudyTables(unittest.TestCase):
         self.assertEqual(tables.cell(row, "z", 1), "12.0 ± 3.0 (2 of 5)")
 
 
+class AnticipationTable(unittest.TestCase):
+    """The anticipation study's own numbers, computed from each run's recorded outputs: a class's
+    satisfied fraction averaged over a window of time after the swarm starts, and the worst recovery."""
+
+    def setUp(self):
+        self.tables = load_script("study-tables")
+        self.dir = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_the_window_counts_only_its_steps_with_users_of_the_class(self):
+        path = os.path.join(self.dir.name, "timeseries.csv")
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["time_s", "users_premium", "users_regular", "satisfied_frac_premium", "satisfied_frac_regular"])
+            # The swarm starts at t = 1800 s (a warm-up): the window [1, 3] s is t = 1801-1803 s.
+            w.writerows([[1800.0, 5, 5, 0.0, 0.0], [1801.0, 5, 0, 1.0, 0.0], [1802.0, 5, 4, 0.5, 0.25],
+                         [1803.0, 0, 4, 0.0, 0.75], [1804.0, 5, 5, 0.0, 0.0]])
+        got = self.tables.window_satisfied(path, 1800.0, (1.0, 3.0))
+        self.assertAlmostEqual(got["premium"], 0.75)
+        self.assertAlmostEqual(got["regular"], 0.5)
+        self.assertEqual(self.tables.window_satisfied(path, 1800.0, (10.0, 20.0)), {"premium": None, "regular": None})
+
+    def test_mean_ci95_is_collects(self):
+        mean, ci = self.tables.mean_ci95([0.5, 0.7, 0.6, 0.9, 0.8])
+        self.assertAlmostEqual(mean, 0.7)
+        self.assertAlmostEqual(ci, 2.776445 * 0.158113883 / 5 ** 0.5, places=6)
+        self.assertEqual(self.tables.mean_ci95([0.3]), (0.3, 0.0))
+        self.assertEqual(self.tables.window_cell([0.5, None, 0.7]), "0.60 ± 1.27 (2 of 3)")
+        self.assertEqual(self.tables.window_cell([None]), "–")
+
+    def test_worst_recovery(self):
+        def run(before, recovery_s):
+            return {"recovery": [{"time_s": 150.0, "premium": {"before_satisfied_frac": before, "recovery_s": recovery_s},
+                                  "regular": {"before_satisfied_frac": None, "recovery_s": None}}]}
+        cell = self.tables.worst_recovery_cell
+        self.assertEqual(cell([run(1.0, 3.0), run(0.9, 12.5), run(1.0, 0.0)], "premium"), "12.5")
+        self.assertEqual(cell([run(1.0, 3.0), run(0.9, None)], "premium"), "3.0; not back in 1 of 2")
+        self.assertEqual(cell([run(0.9, None)], "premium"), "not back in 1 of 1")
+        self.assertEqual(cell([run(1.0, 3.0)], "regular"), "–")  # nobody satisfied before: nothing to recover
+        self.assertEqual(cell([run(1.0, 3.0), run(None, None)], "premium"), "3.0 (1 of 2)")
+        self.assertEqual(cell([{"recovery": []}], "premium"), "–")  # no failure
+
+    def test_every_crowd_of_the_table_is_a_shipped_sweep_that_study_sh_runs(self):
+        with open(os.path.join(ROOT, "scripts", "study.sh")) as f:
+            study_sh = f.read()
+        for name, _, window_s in self.tables.ANTICIPATION_CROWDS:
+            self.assertTrue(os.path.exists(os.path.join(ROOT, "routes", "study", name + ".sweep.toml")), name)
+            self.assertRegex(study_sh, r"routes/study/" + name + r"\b", f"study.sh does not run {name}")
+            self.assertLess(window_s[0], window_s[1], name)
+
+    def test_the_anticipation_crowds_are_what_their_script_writes(self):
+        import subprocess
+        subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "make-anticipation-crowds.py"),
+                        "--root", self.dir.name], check=True, stdout=subprocess.DEVNULL)
+        for name in ("fast-turn", "stop-go"):
+            relative = os.path.join("routes", "anticipation", name + ".rou.xml")
+            with open(os.path.join(self.dir.name, relative)) as a, open(os.path.join(ROOT, relative)) as b:
+                self.assertEqual(a.read(), b.read(), relative)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
