@@ -18,9 +18,10 @@ stop-go: the parade crowd (the same 600 in the same order and departure times) w
     stop together), halting for STOP_S and walking on. SUMO has no stage that stops everyone at the same
     time wherever they are, so each person is written out with its own stop position: person i departs at
     t_i and stops at WALK_SPEED_EFFECTIVE_MPS * (STOP_AT_S - t_i) along the avenue, where it arrives at
-    about STOP_AT_S, keeping the crowd's shape; every stop lasts until GO_AT_S (`until`), so the crowd
-    also starts again at one time. The stops are in each person's SUMO plan: a controller that reads the
-    plan can see them coming.
+    about STOP_AT_S, keeping the crowd's shape; every stop lasts GO_AT_S - STOP_AT_S (`duration`), so the
+    crowd also starts again at about one time. The stops are in each person's SUMO plan: a controller that
+    reads the plan can see them coming, and their end too, because SUMO 1.15 reports a stop's duration
+    (Person.getStage's travelTime) but not its `until`, which would end every stop at exactly GO_AT_S.
 Change the constants below and run the script; the scenarios (routes/anticipation/*.toml) state the
 times these constants give, measured.
 """
@@ -43,7 +44,7 @@ WALK_SPEED_MPS = 1.3                   # the parade's maxSpeed
 WALK_SPEED_EFFECTIVE_MPS = 1.16        # what SUMO's striping model makes of it with speedDev 0 (dawdling,
                                        # start-up): measured on the avenue, persons at t = 100-250 s
 STOP_AT_S = 200.0                      # when the persons reach their stops: all have departed by 165 s
-GO_AT_S = 260.0                        # when every stop ends (60 s of standing)
+GO_AT_S = 260.0                        # about when the stops end (each lasts GO_AT_S - STOP_AT_S = 60 s)
 AVENUE_EDGES = ["av0", "av1", "av2", "av3"]
 AVENUE_EDGE_M = 500.0                  # each edge's length (networks/avenue)
 
@@ -96,7 +97,7 @@ def stop_go():
            "     0-45 s, 420 regular behind over 45-165 s) walking east on networks/avenue from (0,0) at",
            f"     {WALK_SPEED_MPS:g} m/s (speedDev 0), each stopping where it arrives at about t = {STOP_AT_S:g} s "
            f"(its stop's endPos: {WALK_SPEED_EFFECTIVE_MPS:g} m/s",
-           f"     times the time it has walked by then) and walking on at t = {GO_AT_S:g} s (the stop's until): "
+           f"     times the time it has walked by then) and walking on {GO_AT_S - STOP_AT_S:g} s later (the stop's duration): "
            "the crowd halts",
            f"     and starts again together. Written by scripts/make-anticipation-crowds.py: edit the script, not "
            "this file. -->",
@@ -109,7 +110,7 @@ def stop_go():
         pos_m = stop_m - edge * AVENUE_EDGE_M
         out += [f'    <person id="{pid}" type="{cls}" depart="{depart:.2f}" departPos="0">',
                 f'        <walk edges="{" ".join(AVENUE_EDGES[:edge + 1])}" arrivalPos="{pos_m:.2f}"/>',
-                f'        <stop lane="{AVENUE_EDGES[edge]}_0" endPos="{pos_m:.2f}" until="{GO_AT_S:g}"/>',
+                f'        <stop lane="{AVENUE_EDGES[edge]}_0" endPos="{pos_m:.2f}" duration="{GO_AT_S - STOP_AT_S:g}"/>',
                 f'        <walk edges="{" ".join(AVENUE_EDGES[edge:])}" arrivalPos="-1"/>',
                 "    </person>"]
     out.append("</routes>")
