@@ -3,13 +3,14 @@
 
     scripts/prediction-error.py [--bin build/release/bench/prediction_error] [--fill docs/model.md]
 
-Runs bench/prediction_error (prediction_error.cpp) on the parade, the turn, the split and Braunschweig:
+Runs bench/prediction_error (prediction_error.cpp) on the parade, the turn, the split, Braunschweig, the
+fast turn and the stop and go (routes/anticipation):
 every second of each scenario's run it predicts every walking person T = 2, 5, 10, 20 and 30 s ahead
 from SUMO's plan ("plan": the rest of the walk along the lanes at the person's present speed), from its
 smoothed velocity ("velocity") and, for reference, where it stands ("present": what a reactive controller
 assumes), and compares with where the person is T later. Prints a Markdown table of the mean and 90th
 percentile error [m]; with --fill, writes it into the page's region <!-- prediction errors --> (page_regions.py).
-One SUMO run per crowd, no swarm: about a minute in all, Braunschweig's 1,800 s warm-up the most of it.
+One SUMO run per crowd, no swarm: about two minutes in all.
 """
 import argparse
 import csv
@@ -27,6 +28,8 @@ CROWDS = [
     ("turn", "routes/turn/turn.toml"),
     ("split", "routes/split/split.toml"),
     ("Braunschweig", "routes/braunschweig-nord/braunschweig-nord.toml"),
+    ("fast turn", "routes/anticipation/fast-turn.toml"),
+    ("stop and go", "routes/anticipation/stop-go.toml"),
 ]
 HORIZONS = [2, 5, 10, 20, 30]
 
