@@ -51,6 +51,7 @@ void ControlParams::validate() const {
   check_range("control.separation_barrier_mps2", separation_barrier_mps2, 0.0, 1e6);
   check_range("control.lattice_range_m", lattice_range_m, 0.0, 1e5);
   check_range("control.anticipation_s", anticipation_s, 0.0, 120.0);
+  check_range("control.backhaul_margin_m", backhaul_margin_m, 0.0, 1e5);
 }
 
 }  // namespace uav

@@ -1,6 +1,7 @@
 #include "uav/controller_registry.h"
 
 #include "uav/controllers/channel_switching.h"
+#include "uav/controllers/constrained.h"
 #include "uav/controllers/flocking.h"
 #include "uav/controllers/kmeans.h"
 #include "uav/controllers/qos.h"
@@ -309,6 +310,20 @@ ControllerInfo kmeans_info() {
   return info;
 }
 
+// P0's constraints (control.hard_separation, control.keep_backhaul) wrap whatever the mode made, so every
+// mode, built-in or a user's, can hold them; off, the controller is returned as made.
+std::unique_ptr<Controller> with_constraints(std::unique_ptr<Controller> controller, const SwarmParams& params) {
+  const ControlParams& c = params.control;
+  if (!c.hard_separation && !c.keep_backhaul) return controller;
+  ConstraintParams constraints;
+  constraints.hard_separation = c.hard_separation;
+  constraints.keep_backhaul = c.keep_backhaul;
+  constraints.min_separation_m = params.fleet.min_separation_m;
+  constraints.comm_range_m = params.fleet.comm_range_m;
+  constraints.backhaul_margin_m = c.backhaul_margin_m;
+  return std::make_unique<ConstrainedController>(std::move(controller), constraints);
+}
+
 struct Registry {
   Registry() : builtin{qos_info(), flocking_info(), flocking_switching_info(), static_info(), kmeans_info()} {}
   std::mutex mutex;
@@ -399,7 +414,7 @@ std::unique_ptr<Controller> make_controller(const SwarmParams& params, int uav_c
                                 known_controller_names() + ")");
   std::unique_ptr<Controller> controller = info->make(setup_for(*info, params, uav_count));
   if (!controller) throw std::logic_error("controller \"" + info->name + "\": its factory made nothing");
-  return controller;
+  return with_constraints(std::move(controller), params);
 }
 
 }  // namespace uav

@@ -23,6 +23,9 @@ void SwarmParams::validate() const {
     detail::fail_param("control.lattice_range_m", control.lattice_range_m,
                        "must be 0 (the communication range) or > uav.min_separation_m = " +
                            std::to_string(fleet.min_separation_m));
+  if (control.backhaul_margin_m >= fleet.comm_range_m)
+    detail::fail_param("control.backhaul_margin_m", control.backhaul_margin_m,
+                       "must be < uav.comm_range_m = " + std::to_string(fleet.comm_range_m));
   if (threads < 0 || threads > 256) detail::fail_param("run.threads", threads, "must be an integer in [0, 256]");
   if (!find_controller(control.mode))
     throw std::invalid_argument("control.mode = \"" + control.mode + "\": not a known controller (known: " +
@@ -71,6 +74,9 @@ void apply_reading(Reading reading, SwarmParams& params) {
   params.fleet.overflow_to_next_uav = FleetParams{}.overflow_to_next_uav;
   c.anticipation_s = paper_control.anticipation_s;
   c.anticipation_predictor = paper_control.anticipation_predictor;
+  c.hard_separation = paper_control.hard_separation;
+  c.keep_backhaul = paper_control.keep_backhaul;
+  c.backhaul_margin_m = paper_control.backhaul_margin_m;
   if (reading == Reading::paper) return;
   // robust: each departure's reason and measured effect is in docs/model.md ("The robust reading").
   // robust keeps the paper's repulsion weight, σ_ε, Algorithm 1's per-user clock and attracts only
@@ -94,7 +100,9 @@ void apply_reading(Reading reading, SwarmParams& params) {
   }
   if (reading == Reading::constrained) {
     // constrained: robust, holding d and the backhaul as hard constraints (docs/model.md, "The
-    // constrained reading").
+    // constrained reading"). The filter wraps whatever controller the mode names.
+    c.hard_separation = true;
+    c.keep_backhaul = true;
   }
 }
 
@@ -185,7 +193,9 @@ void Swarm::advance(double dt_s) {
   // Every input from the state frozen at the last evaluate(); integration only after all are known.
   const int m = state_.size();
   terms_.reset(m);
-  controller_->control(view(), terms_);
+  ControlView control_view = view();
+  control_view.step_s = dt_s;
+  controller_->control(control_view, terms_);
   if (terms_.total.rows() != 2 || terms_.total.cols() != m)
     throw std::runtime_error("controller \"" + params_.control.mode + "\" returned a control input of " +
                              std::to_string(terms_.total.rows()) + " x " + std::to_string(terms_.total.cols()) +

@@ -305,6 +305,15 @@ const std::vector<Binding>& bindings() {
     b.push_back(real("control", "separation_barrier_mps2", "m/s²",
                      "k_s of the separation barrier below min_separation_m (our addition; the paper: 0), >= 0.",
                      [](Scenario& s) -> double& { return s.swarm.control.separation_barrier_mps2; }));
+    b.push_back(flag("control", "hard_separation",
+                     "Hold min_separation_m as a hard constraint: every mode's input passes a safety filter that keeps each alive pair at least d apart after every step, with braking room (our addition, docs/model.md \"The constrained reading\"; the paper: false).",
+                     [](Scenario& s) -> bool& { return s.swarm.control.hard_separation; }));
+    b.push_back(flag("control", "keep_backhaul",
+                     "Hold the backhaul: the filter keeps a spanning tree of the alive UAVs with links <= comm_range_m - backhaul_margin_m, and draws parts cut apart back together; at the end of the chain a UAV cannot follow its users further (our addition; the paper: false).",
+                     [](Scenario& s) -> bool& { return s.swarm.control.keep_backhaul; }));
+    b.push_back(real("control", "backhaul_margin_m", "m",
+                     "keep_backhaul holds tree links <= comm_range_m - this, [0, 1e5] and < comm_range_m.",
+                     [](Scenario& s) -> double& { return s.swarm.control.backhaul_margin_m; }));
     b.push_back(real("control", "lattice_range_m", "m",
                      "Interaction range of the lattice and velocity consensus, 0 or > min_separation_m; 0 = uav.comm_range_m (the paper). Olfati-Saber's lattices use about 1.2 × d.",
                      [](Scenario& s) -> double& { return s.swarm.control.lattice_range_m; }));

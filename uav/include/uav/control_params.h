@@ -57,6 +57,17 @@ struct ControlParams {
   /// Valid with every mode; a controller that reads only Users::positions_m ignores it.
   double anticipation_s = 0.0;
   AnticipationPredictor anticipation_predictor = AnticipationPredictor::plan;  ///< How T ahead is predicted.
+  /// Hold d = uav.min_separation_m as a hard constraint: every controller's input passes the safety
+  /// filter of constraints.h, so that after each step no alive pair is closer than d (braking room
+  /// included); pairs already closer are pushed apart and never come closer. false = off (the paper:
+  /// the lattice alone). Valid with every mode.
+  bool hard_separation = false;
+  /// Hold the backhaul: the filter keeps a spanning tree of the alive UAVs with links ≤ r −
+  /// backhaul_margin_m and draws parts cut apart back together. false = off (the paper). Valid with
+  /// every mode.
+  bool keep_backhaul = false;
+  double backhaul_margin_m = 10.0;  ///< r − this is the longest link keep_backhaul keeps [m], [0, 1e5] and
+                                    ///< < uav.comm_range_m (checked by SwarmParams::validate).
   /// The values given for controllers' own keys that are not fields of a built-in controller's
   /// parameters: controller name → key → value ([control.<name>] of the scenario). Values are checked
   /// against the keys' declarations by SwarmParams::validate; undeclared keys are refused there.

@@ -72,6 +72,10 @@ struct ControlView {
   /// controller can predict a user's SINR at another UAV position with the rates' own numbers. Always
   /// set by the swarm; null only in views a test builds by hand.
   const ReceivedPowerTable* power = nullptr;
+  /// The step the swarm integrates this control input over [s]: set in control(), 0 in
+  /// choose_channels (not yet known) and in views a test builds by hand unless it sets it. A
+  /// controller that predicts the integrator's step (controllers/constrained.h) reads it.
+  double step_s = 0.0;
 
   /// The distributed view: each UAV's users within range. Built on first use, then kept for this view.
   [[nodiscard]] const UsersInRange& users_in_range() const;
