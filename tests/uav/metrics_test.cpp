@@ -55,5 +55,21 @@ TEST(Topology, MinimumSeparationCountsAliveUavsOnly) {
   EXPECT_TRUE(std::isinf(min_alive_separation_m(state)));
 }
 
+TEST(Metrics, BackhaulSpanIsFeasibleExactlyWhileTheLargestUserGapIsAtMostTwoCoverageRadiiPlusAliveMinusOneLinks) {
+  const FleetParams fleet;  // r = 300 m, H = 100 m: R_h = sqrt(300² − 100²) ≈ 282.84 m
+  const double coverage_m = std::sqrt(300.0 * 300.0 - 100.0 * 100.0);
+  for (int alive : {1, 2, 5}) {
+    const double limit_m = 2 * coverage_m + (alive - 1) * 300.0;
+    // Three groups along x: gaps of 100 m, then the one that matters.
+    for (double gap_m : {limit_m - 0.5, limit_m + 0.5}) {
+      Eigen::Matrix2Xd users(2, 4);
+      users << 0, 100, 100 + gap_m, 100 + gap_m + 50, 0, 0, 0, 10;
+      EXPECT_EQ(backhaul_span_feasible(users, alive, fleet), gap_m < limit_m) << alive << " " << gap_m;
+    }
+  }
+  EXPECT_TRUE(backhaul_span_feasible(Eigen::Matrix2Xd(2, 0), 0, fleet));
+  EXPECT_FALSE(backhaul_span_feasible(Eigen::Matrix2Xd::Zero(2, 1), 0, fleet));
+}
+
 }  // namespace
 }  // namespace uav

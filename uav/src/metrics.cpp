@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
+#include <numeric>
+#include <utility>
+#include <vector>
 
 namespace uav {
 
@@ -68,6 +73,55 @@ bool backhaul_connected(const SwarmState& state, double comm_range_m) {
     }
   }
   return count == alive.size();
+}
+
+bool backhaul_span_feasible(const Eigen::Matrix2Xd& user_positions_m, int alive_uavs, const FleetParams& fleet) {
+  const Eigen::Index n = user_positions_m.cols();
+  if (n == 0) return true;
+  if (alive_uavs <= 0) return false;
+  const double r = fleet.comm_range_m, h = fleet.altitude_m;
+  const double reach_m = 2.0 * std::sqrt(std::max(0.0, r * r - h * h)) + static_cast<double>(alive_uavs - 1) * r;
+  // Cells of side T/√2: users sharing a cell are within T of each other, so each cell is one part; two
+  // cells more than two apart along x or y hold no pair within T.
+  const double side_m = reach_m / std::sqrt(2.0);
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<Eigen::Index>> cells;
+  for (Eigen::Index k = 0; k < n; ++k)
+    cells[{static_cast<std::int64_t>(std::floor(user_positions_m(0, k) / side_m)),
+           static_cast<std::int64_t>(std::floor(user_positions_m(1, k) / side_m))}]
+        .push_back(k);
+  std::vector<const std::vector<Eigen::Index>*> members;
+  std::vector<std::pair<std::int64_t, std::int64_t>> keys;
+  for (const auto& [key, list] : cells) {
+    keys.push_back(key);
+    members.push_back(&list);
+  }
+  std::vector<std::size_t> parent(keys.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  auto find = [&](std::size_t a) {
+    while (parent[a] != a) a = parent[a] = parent[parent[a]];
+    return a;
+  };
+  const double reach_sq = reach_m * reach_m;
+  std::size_t parts = keys.size();
+  for (std::size_t a = 0; a < keys.size() && parts > 1; ++a)
+    for (std::size_t b = a + 1; b < keys.size() && parts > 1; ++b) {
+      if (std::abs(keys[a].first - keys[b].first) > 2 || std::abs(keys[a].second - keys[b].second) > 2) continue;
+      if (find(a) == find(b)) continue;
+      bool joined = false;
+      for (Eigen::Index i : *members[a]) {
+        for (Eigen::Index j : *members[b])
+          if ((user_positions_m.col(i) - user_positions_m.col(j)).squaredNorm() <= reach_sq) {
+            joined = true;
+            break;
+          }
+        if (joined) break;
+      }
+      if (joined) {
+        parent[find(a)] = find(b);
+        --parts;
+      }
+    }
+  return parts == 1;
 }
 
 }  // namespace uav

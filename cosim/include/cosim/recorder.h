@@ -24,6 +24,8 @@ struct SwarmFigures {
   int uavs_alive = 0;
   double min_uav_separation_m = 0.0;  ///< +inf with fewer than two alive (written empty).
   bool backhaul_connected = false;
+  /// uav::backhaul_span_feasible of the users at this step (summary.json only, not in timeseries.csv).
+  bool backhaul_feasible = true;
 };
 
 /// Removes a summary.json an earlier run left in `out_dir` (if any): from the moment a run writes a

@@ -210,10 +210,12 @@ class SwarmSide {
                             {"regular", converged_.regular.to_json()},
                             {"min_uav_separation_m", finite_or_null(converged_.min_separation_m)},
                             {"mean_min_uav_separation_m", finite_or_null(converged_.mean_min_separation_m())},
-                            {"backhaul_connected_frac", converged_.backhaul_connected_frac()}};
+                            {"backhaul_connected_frac", converged_.backhaul_connected_frac()},
+                            {"backhaul_feasible_frac", converged_.backhaul_feasible_frac()}};
     summary["min_uav_separation_m"] = finite_or_null(whole_.min_separation_m);
     summary["mean_min_uav_separation_m"] = finite_or_null(whole_.mean_min_separation_m());
     summary["backhaul_connected_frac"] = whole_.backhaul_connected_frac();
+    summary["backhaul_feasible_frac"] = whole_.backhaul_feasible_frac();
     summary["mean_distance_flown_m"] = mean_distance_flown_m();
     summary["warnings"] = warnings_;
     summary["failures_fired"] = failures_fired_;
@@ -237,7 +239,9 @@ class SwarmSide {
     const uav::SwarmState& state = swarm_.state();
     last_qos_ = uav::summarize_qos(frame.users, swarm_.association(), swarm_.qos());
     const SwarmFigures figures{state.alive_count(), uav::min_alive_separation_m(state),
-                               uav::backhaul_connected(state, scenario_.swarm.fleet.comm_range_m)};
+                               uav::backhaul_connected(state, scenario_.swarm.fleet.comm_range_m),
+                               uav::backhaul_span_feasible(frame.users.positions_m, state.alive_count(),
+                                                           scenario_.swarm.fleet)};
     whole_.add(last_qos_, figures);
     recorded_any_ = true;
     warn_if_nobody_served(frame.time_s);

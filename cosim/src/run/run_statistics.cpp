@@ -42,6 +42,7 @@ void WindowStats::add(const uav::QosMetrics& qos, const SwarmFigures& figures) {
   regular.add(qos.regular);
   ++steps;
   connected_steps += figures.backhaul_connected;
+  feasible_steps += figures.backhaul_feasible;
   min_separation_m = std::min(min_separation_m, figures.min_uav_separation_m);
   if (std::isfinite(figures.min_uav_separation_m)) {
     separation_sum_m += figures.min_uav_separation_m;
@@ -56,6 +57,10 @@ double WindowStats::mean_min_separation_m() const {
 
 double WindowStats::backhaul_connected_frac() const {
   return steps > 0 ? static_cast<double>(connected_steps) / static_cast<double>(steps) : 0.0;
+}
+
+double WindowStats::backhaul_feasible_frac() const {
+  return steps > 0 ? static_cast<double>(feasible_steps) / static_cast<double>(steps) : 0.0;
 }
 
 RecoveryTracker::RecoveryTracker(double time_s, const uav::QosMetrics& last_qos, bool recorded_before)

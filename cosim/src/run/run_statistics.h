@@ -33,15 +33,18 @@ struct ClassAverage {
 // What summary.json reports of a window of recorded steps (the whole run, or the converged window): the
 // per-class averages, the smallest UAV-UAV distance, its time average (the smallest distance of each
 // step, averaged over the steps with two UAVs alive: P0's d ≤ ‖q_i − q_j‖ held on average, where the
-// minimum shows the worst moment) and the fraction of steps with a connected backhaul.
+// minimum shows the worst moment), the fraction of steps with a connected backhaul, and the fraction in
+// which a connected backhaul could reach every user at all (uav::backhaul_span_feasible: a necessary
+// condition, so the steps it calls infeasible certainly are).
 struct WindowStats {
   ClassAverage premium, regular;
-  long steps = 0, connected_steps = 0;
+  long steps = 0, connected_steps = 0, feasible_steps = 0;
   double min_separation_m = std::numeric_limits<double>::infinity();  // +inf: never two UAVs alive
   double separation_sum_m = 0.0;
   long separation_steps = 0;
   void add(const uav::QosMetrics& qos, const SwarmFigures& figures);
   [[nodiscard]] double backhaul_connected_frac() const;
+  [[nodiscard]] double backhaul_feasible_frac() const;
   /// The per-step minimum separation averaged over the window [m]; +inf when never two UAVs were alive.
   [[nodiscard]] double mean_min_separation_m() const;
 };

@@ -29,6 +29,15 @@ struct QosMetrics {
 /// Smallest horizontal distance between two alive UAVs [m]; +inf with fewer than two alive.
 [[nodiscard]] double min_alive_separation_m(const SwarmState& state);
 
+/// Whether `alive_uavs` UAVs whose backhaul is connected could reach every user at all: false when the
+/// users' minimum spanning tree has an edge longer than 2·R_h + (alive_uavs − 1)·r (R_h = sqrt(r² − H²),
+/// the horizontal coverage radius; r = comm_range_m). Why that bound: cutting that edge splits the users
+/// into two sets at least its length apart; a UAV serving each set is within R_h of it, and the two are
+/// joined by a path of at most alive_uavs − 1 links of ≤ r. A necessary condition, so "false" is certain
+/// (no connected swarm serves every user) and "true" may be optimistic. True with no user; false with no
+/// UAV alive and a user. O(users) with cells of side T/√2 (every pair in one cell is within T).
+[[nodiscard]] bool backhaul_span_feasible(const Eigen::Matrix2Xd& user_positions_m, int alive_uavs, const FleetParams& fleet);
+
 /// True when the alive UAVs form one connected graph with links of length ≤ `comm_range_m` (the UAV
 /// backhaul). True for one alive UAV; false for none.
 [[nodiscard]] bool backhaul_connected(const SwarmState& state, double comm_range_m);
