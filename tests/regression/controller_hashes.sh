@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The controller regression: every shipped scenario (routes/**/*.toml) under every built-in controller
-# (qos with the paper's and the robust reading, flocking, flocking_switching, static, kmeans), 40 simulated seconds each
+# (qos with the paper's, the robust, the proactive and the constrained reading, flocking, flocking_switching, static,
+# kmeans), 40 simulated seconds each
 # (past the parade's failures at 15 s and several k-means re-plans), and the SHA-256 of each CSV output.
 #
 #   tests/regression/controller_hashes.sh BINARY SOURCE_DIR record   # writes tests/fixtures/regression/controller-hashes.txt
@@ -21,6 +22,8 @@ trap 'rm -rf "$work"' EXIT
 
 controllers=("qos-paper:--set control.mode=qos --set control.reading=paper"
              "qos-robust:--set control.mode=qos --set control.reading=robust"
+             "qos-proactive:--set control.mode=qos --set control.reading=proactive"
+             "qos-constrained:--set control.mode=qos --set control.reading=constrained"
              "flocking:--set control.mode=flocking"
              "flocking_switching:--set control.mode=flocking_switching"
              "static:--set control.mode=static"
