@@ -110,6 +110,14 @@ const std::vector<MetricDef>& metric_defs() {
                    if (!c.contains("backhaul_connected_frac")) return std::nullopt;
                    return c.at("backhaul_connected_frac").get<double>();
                  }});
+    // Older summaries (before the constrained reading) have no feasibility: an empty cell.
+    d.push_back({{"converged_backhaul_feasible_frac",
+                  "fraction of the converged window in which a connected swarm could reach every user at all"},
+                 [](const json& s) -> std::optional<double> {
+                   const json& c = s.at("converged");
+                   if (!c.contains("backhaul_feasible_frac")) return std::nullopt;
+                   return c.at("backhaul_feasible_frac").get<double>();
+                 }});
     d.push_back({{"channel_switches", "channel switches in the run"},
                  [](const json& s) { return static_cast<double>(s.at("channel_switches").size()); }});
     d.push_back({{"blocked_channel_switches", "switch decisions that found no free channel"},
