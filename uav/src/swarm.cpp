@@ -95,7 +95,7 @@ void apply_reading(Reading reading, SwarmParams& params) {
   params.fleet.overflow_to_next_uav = true;
   if (reading == Reading::proactive) {
     // proactive: robust, its user terms evaluated where each user will be (docs/model.md, "Anticipation").
-    c.anticipation_s = 10.0;
+    c.anticipation_s = 5.0;
     c.anticipation_predictor = AnticipationPredictor::plan;
   }
   if (reading == Reading::constrained) {

@@ -73,7 +73,7 @@ struct StageTimes {
 ///           σ_ε, no damping, barrier, seek, unserved attraction or channel release, a lattice over r,
 ///           Algorithm 1 on each premium user's μ_m.
 ///   robust  the project's recommended departures (docs/model.md measures each): see the definition.
-///   proactive   robust, with control.anticipation_s = 10 s on SUMO's plans: the user terms look ahead.
+///   proactive   robust, with control.anticipation_s = 5 s on SUMO's plans: the user terms look ahead.
 ///   constrained robust, holding the minimum separation d and the backhaul graph as hard constraints.
 /// Gains (a, b, c1, c2, β, ε, …) are Table 1's in both. Call it before applying individual overrides.
 void apply_reading(Reading reading, SwarmParams& params);
