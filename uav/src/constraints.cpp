@@ -151,6 +151,19 @@ double braking_span_m(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, cons
 
 ConstraintFilter::ConstraintFilter(ConstraintParams params) : params_(params) { params_.validate(); }
 
+// Pairs in the order of their UAVs' positions (rank: place in order_), first UAV then second: the order
+// every pass visits them in, independent of the UAVs' indices.
+namespace {
+template <class PairList>
+void sort_by_rank(PairList& pairs, const std::vector<int>& rank) {
+  std::sort(pairs.begin(), pairs.end(), [&](const auto& p, const auto& q) {
+    const int p0 = rank[static_cast<std::size_t>(p.first)], q0 = rank[static_cast<std::size_t>(q.first)];
+    if (p0 != q0) return p0 < q0;
+    return rank[static_cast<std::size_t>(p.second)] < rank[static_cast<std::size_t>(q.second)];
+  });
+}
+}  // namespace
+
 void ConstraintFilter::order_alive(const SwarmState& state) {
   const int m = state.size();
   order_.clear();
@@ -209,11 +222,7 @@ void ConstraintFilter::find_separation_pairs(const SwarmState& state, double ste
       separation_.push_back(pair);
     });
   }
-  std::sort(separation_.begin(), separation_.end(), [&](const Pair& p, const Pair& q) {
-    const int p0 = rank_[static_cast<std::size_t>(p.first)], q0 = rank_[static_cast<std::size_t>(q.first)];
-    if (p0 != q0) return p0 < q0;
-    return rank_[static_cast<std::size_t>(p.second)] < rank_[static_cast<std::size_t>(q.second)];
-  });
+  sort_by_rank(separation_, rank_);
   report_.separation_pairs = static_cast<int>(separation_.size());
 }
 
@@ -269,11 +278,7 @@ void ConstraintFilter::find_tree_links(const SwarmState& state, double step_s, c
       }
     }
   }
-  std::sort(links_.begin(), links_.end(), [&](const Pair& p, const Pair& q2) {
-    const int p0 = rank_[static_cast<std::size_t>(p.first)], q0 = rank_[static_cast<std::size_t>(q2.first)];
-    if (p0 != q0) return p0 < q0;
-    return rank_[static_cast<std::size_t>(p.second)] < rank_[static_cast<std::size_t>(q2.second)];
-  });
+  sort_by_rank(links_, rank_);
   report_.tree_links = static_cast<int>(links_.size());
 }
 
