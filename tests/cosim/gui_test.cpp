@@ -201,7 +201,9 @@ TEST(GuiRun, NoDisplayFailsAtOnceSayingHowToGetOne) {
   const CommandResult silent = run_command("DISPLAY=:" + std::to_string(number) + " " + uavcosim_command() + " run '" +
                                            walk_scenario + "' --out '" + (out / "silent").string() + "' --gui 2>&1");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 10.0) << "two runs without a display took that long";
+  // "At once" against libtraci's own wait: it retries for 60 s per run, so two runs that waited would take
+  // 120 s. The bound leaves room for the sanitizer build on a loaded machine (14 s seen, 1 s unloaded).
+  EXPECT_LT(seconds, 40.0) << "two runs without a display took that long";
   for (const CommandResult* r : {&unset, &silent}) {
     EXPECT_EQ(r->exit_code, 1) << r->output;  // an error, not SIGPIPE (141)
     EXPECT_NE(r->output.find("needs an X display"), std::string::npos) << r->output;
