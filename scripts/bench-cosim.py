@@ -56,7 +56,10 @@ def timed(cmd):
 CONTROLLERS = {
     "paper": ["control.mode=qos", "control.reading=paper"],
     "robust": ["control.mode=qos", "control.reading=robust"],
+    "proactive": ["control.mode=qos", "control.reading=proactive"],
+    "constrained": ["control.mode=qos", "control.reading=constrained"],
     "flocking": ["control.mode=flocking"],
+    "flocking_switching": ["control.mode=flocking_switching"],
     "static": ["control.mode=static"],
     "kmeans": ["control.mode=kmeans"],
 }

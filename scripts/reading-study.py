@@ -324,7 +324,7 @@ def run(binary, scenario, out, sets):
     key = {"scenario": scenario, "sets": sets}
     fresh = not (is_done(summary, binary) and os.path.exists(stamp) and json.load(open(stamp)) == key)
     if fresh:
-        cmd = [binary, "run", os.path.join(ROOT, scenario), "--out", out, "--quiet", "--set", "run.threads=1",
+        cmd = [binary, "run", os.path.join(ROOT, scenario), "--out", out, "--quiet", "--set", "run.threads=1", "--set", "run.overlap_sumo=false",
                "--set", "run.record_users_every_s=0"]
         for s in sets:
             cmd += ["--set", s]

@@ -44,7 +44,8 @@
 /// SUMO thread empties before each step, so the UAVs drawn trail the persons drawn by one to three steps;
 /// a view not taken before the next is published is dropped, and so is any the live view draws no time for
 /// (sumo-gui draws at most 25 a second of wall time). Views only ever flow from the swarm to SUMO, which
-/// is why a run with --gui writes the same CSVs as one without.
+/// is why a run with --gui writes the same CSVs as one without. `run.overlap_sumo = false` runs the
+/// sequential loop above as written, on one thread (a sweep's runs: the runs fill the cores).
 ///
 /// Wall time is split into SUMO (step + reading persons; with --gui the step waits for sumo-gui's
 /// frame), swarm (its stages), recording and, with --gui, drawing; swarm and recording overlap SUMO.

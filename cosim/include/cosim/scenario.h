@@ -62,6 +62,10 @@ struct RunParams {
   double converged_window_frac = 1.0 / 3.0;  ///< The last fraction of the run whose averages summary.json
                                              ///< reports as `converged` (after formation) [-], (0, 1].
   bool failures_enabled = true;         ///< `[run] failures`: false drops every [[failures]] event.
+  /// `[run] overlap_sumo`: SUMO takes step k+1 on the calling thread while the swarm takes step k on a
+  /// second one (cosim.h); false runs the loop's sequential order on one thread, for when other runs
+  /// fill the cores (a sweep's runs). Outputs do not depend on it.
+  bool overlap_sumo = true;
 };
 
 /// Everything a co-simulation run needs.

@@ -446,21 +446,29 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     // SUMO never reads the swarm, so SUMO's step k+1 (on this thread: libsumo is used from one
     // thread only) runs while the swarm takes step k on a second thread. Frames keep their order,
     // so every output is what a sequential run writes. Three frames circulate: SUMO runs at most
-    // two steps ahead.
+    // two steps ahead. Without run.overlap_sumo the swarm takes each frame here, in the sequential
+    // order, and no second thread starts: a sweep's runs then use one core each.
+    const bool overlap = scenario.run.overlap_sumo;
     Channel<CrowdFrame> full, empty;
-    for (int i = 0; i < 3; ++i) empty.push(CrowdFrame{});
+    for (int i = 0; i < (overlap ? 3 : 1); ++i) empty.push(CrowdFrame{});
     std::exception_ptr swarm_error;
-    std::thread swarm_thread([&] {
-      try {
-        while (std::optional<CrowdFrame> frame = full.pop()) {
-          swarm_side.process(*frame);
-          empty.push(std::move(*frame));
+    std::thread swarm_thread;
+    if (overlap)
+      swarm_thread = std::thread([&] {
+        try {
+          while (std::optional<CrowdFrame> frame = full.pop()) {
+            swarm_side.process(*frame);
+            empty.push(std::move(*frame));
+          }
+        } catch (...) {
+          swarm_error = std::current_exception();
+          empty.close();
         }
-      } catch (...) {
-        swarm_error = std::current_exception();
-        empty.close();
-      }
-    });
+      });
+    const auto stop_swarm_thread = [&] {
+      full.close();
+      if (swarm_thread.joinable()) swarm_thread.join();
+    };
     double sumo_s = 0.0;
     double reached_s = 0.0;  // the swarm's time at the last step handed to it
     try {
@@ -494,21 +502,23 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
         frame->users = crowd.users();  // into the frame's own buffers, reusing their capacity
         frame->joined = crowd.joined_last_update() > 0;
         if (users_every > 0 && step % users_every == 0) frame->ids = crowd.ids();
-        full.push(std::move(*frame));
+        if (overlap) {
+          full.push(std::move(*frame));
+        } else {
+          swarm_side.process(*frame);
+          empty.push(std::move(*frame));
+        }
       }
     } catch (const RunInterrupted&) {
-      full.close();
-      swarm_thread.join();
+      stop_swarm_thread();
       throw;
     } catch (...) {
-      full.close();
-      swarm_thread.join();
+      stop_swarm_thread();
       // A sumo-gui in the terminal's process group got the same Ctrl-C and quit: the stop, not its error.
       if (stopped()) throw RunInterrupted(reached_s, scenario.run.duration_s);
       throw;
     }
-    full.close();
-    swarm_thread.join();
+    stop_swarm_thread();
     if (swarm_error) std::rethrow_exception(swarm_error);
 
     swarm_side.finish(summary);

@@ -220,6 +220,9 @@ const std::vector<Binding>& bindings() {
     b.push_back(integer("run", "threads", "-",
                         "Worker threads of the swarm's user loops, [0, 256], 0 = one per core; outputs do not depend on it.",
                         [](Scenario& s) -> int& { return s.swarm.threads; }));
+    b.push_back(flag("run", "overlap_sumo",
+                     "SUMO takes its next step on one thread while the swarm takes this one on a second; false: the loop's sequential order on one thread (a sweep's runs, which fill the cores themselves). Outputs do not depend on it.",
+                     [](Scenario& s) -> bool& { return s.run.overlap_sumo; }));
     // [uav]
     b.push_back(integer("uav", "count", "-", "Number of UAVs m, [1, 100000].", [](Scenario& s) -> int& { return s.uav_count; }));
     b.push_back(real("uav", "altitude_m", "m", "Flight altitude H, (0, 10000].",

@@ -325,12 +325,16 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
     for (const std::string& line : lines) canonical += line + "\n";
     const std::string point = hex12(fnv1a64(canonical));
     std::uint64_t sumo_seed = base.sumo.seed, initial_seed = base.initial.seed;
-    bool threads_set = false;
-    for (const KeyValue& kv : spec.set) threads_set = threads_set || kv.key == "run.threads";
+    bool threads_set = false, overlap_set = false;
+    const auto note_execution_key = [&](const KeyValue& kv) {
+      threads_set = threads_set || kv.key == "run.threads";
+      overlap_set = overlap_set || kv.key == "run.overlap_sumo";
+    };
+    for (const KeyValue& kv : spec.set) note_execution_key(kv);
     for (const KeyValue& kv : values) {
       if (kv.key == "sumo.seed") sumo_seed = seed_value(kv.value, kv.key);
       if (kv.key == "uav.initial_seed") initial_seed = seed_value(kv.value, kv.key);
-      threads_set = threads_set || kv.key == "run.threads";
+      note_execution_key(kv);
     }
     for (int r = 0; r < spec.repetitions; ++r) {
       PlannedRun run;
@@ -348,8 +352,12 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
       // The seeds last: they win over an axis or [set] value of the same key.
       run.overrides.push_back("sumo.seed=" + std::to_string(run.sumo_seed));
       run.overrides.push_back("uav.initial_seed=" + std::to_string(run.initial_seed));
-      // One swarm thread per run: the runs themselves fill the cores (outputs do not depend on it).
+      // One thread per run, the loop's sequential order: the runs themselves fill the cores (outputs do
+      // not depend on either key). Overlapping SUMO with the swarm in every run of N on N cores made
+      // the runs compete for the cores: 0.78 of N× one run's throughput, against 0.9 and more this way
+      // (docs/performance.md, Sweeps).
       if (!threads_set) run.overrides.push_back("run.threads=1");
+      if (!overlap_set) run.overrides.push_back("run.overlap_sumo=false");
       if (!ids.insert(run.id).second)
         throw SweepError(spec.file.string() + ": two points of the sweep are the same run (" + run.id + ")");
       plan.runs.push_back(std::move(run));
