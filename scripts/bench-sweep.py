@@ -65,25 +65,35 @@ def main():
               f"({alone:.2f} s alone, {together:.2f} s for {args.jobs}).\n")
         print(f"Start-up: `uavcosim keys` (load {libraries} shared libraries, do nothing) {keys * 1000:.0f} ms; "
               f"a run of 0.1 simulated s of {os.path.relpath(args.scenario, ROOT)} {tiny * 1000:.0f} ms.\n")
-        print(f"| run length [simulated s] | runs | one by one (`--jobs 1`) [s] | `--jobs {args.jobs}` [s] | "
-              f"speed-up | per core |")
-        print("|---|---|---|---|---|---|")
+        print(f"| run length [simulated s] | runs | one run alone (`uavcosim run`, SUMO and the swarm overlapped) [s] | "
+              f"one by one (`--jobs 1`) [s] | `--jobs {args.jobs}` [s] | speed-up over `--jobs 1` | per core | "
+              f"throughput per core against one run alone |")
+        print("|---|---|---|---|---|---|---|---|")
         for length in [float(x) for x in args.lengths.split(",")]:
             sweep = os.path.join(work, f"sweep-{length:g}.toml")
             with open(sweep, "w") as f:
                 f.write(f"base = '{os.path.abspath(args.scenario)}'\nrepetitions = {args.runs}\n"
                         f"[set]\n\"run.duration_s\" = {length!r}\n\"run.record_users_every_s\" = 0.0\n")
             times = {1: [], args.jobs: []}
+            alone_runs = []  # the same base and length as one plain run: what a user runs by hand
             for r in range(args.repeats):
+                out = os.path.join(work, f"alone-{length:g}-{r}")
+                alone_runs.append(wall([binary, "run", args.scenario, "--out", out, "--quiet",
+                                        "--set", f"run.duration_s={length!r}", "--set", "run.record_users_every_s=0.0"]))
+                shutil.rmtree(out)
                 for jobs in (1, args.jobs):
                     out = os.path.join(work, f"out-{length:g}-{jobs}-{r}")
                     times[jobs].append(wall([binary, "sweep", sweep, "--out", out, "--jobs", str(jobs), "--quiet"]))
                     shutil.rmtree(out)
             one, many = statistics.median(times[1]), statistics.median(times[args.jobs])
-            print(f"| {length:g} | {args.runs} | {one:.2f} | {many:.2f} | {one / many:.2f}x | "
-                  f"{one / many / args.jobs:.2f} |")
+            single = statistics.median(alone_runs)
+            print(f"| {length:g} | {args.runs} | {single:.2f} | {one:.2f} | {many:.2f} | {one / many:.2f}x | "
+                  f"{one / many / args.jobs:.2f} | {args.runs * single / many / args.jobs:.2f} |")
         print(f"\nMedians of {args.repeats} alternating repeats; wall time of the whole `uavcosim sweep` "
-              f"(planning, runs, collect).")
+              f"(planning, runs, collect). "
+              f"The last column is the sweep's runs per second per core over one plain run's (which overlaps "
+              f"SUMO and the swarm on two threads; a sweep's runs take the loop's sequential order, "
+              f"run.overlap_sumo = false).")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 

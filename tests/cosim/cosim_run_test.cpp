@@ -50,16 +50,22 @@ TEST(CosimRun, WritesEveryOutputAndASummaryThatSaysComplete) {
                                       "rate_mbps", "target_mbps"}));
 }
 
-TEST(CosimRun, TheSameSeedGivesByteIdenticalCsvsWhateverTheThreadCount) {
+TEST(CosimRun, TheSameSeedGivesByteIdenticalCsvsWhateverTheThreadCountAndWithOrWithoutOverlap) {
   const auto a = fresh_dir("run-determinism-a");
   const auto b = fresh_dir("run-determinism-b");
+  const auto d = fresh_dir("run-determinism-d");
   ASSERT_EQ(run_walk(a, "--set run.threads=1").exit_code, 0);
   ASSERT_EQ(run_walk(b, "--set run.threads=2").exit_code, 0);
+  // The loop's sequential order on one thread (what a sweep's runs use) writes the same bytes.
+  ASSERT_EQ(run_walk(d, "--set run.threads=1 --set run.overlap_sumo=false").exit_code, 0);
   for (const char* name : {"timeseries.csv", "uavs.csv", "users.csv"}) {
     const std::string first = read_text(a / name);
     EXPECT_FALSE(first.empty());
     EXPECT_EQ(first, read_text(b / name)) << name;
+    EXPECT_EQ(first, read_text(d / name)) << name;
   }
+  EXPECT_EQ(read_json(d / "summary.json")["config"]["run"]["overlap_sumo"], false);
+  EXPECT_EQ(read_json(a / "summary.json")["config"]["run"]["overlap_sumo"], true);
   const auto c = fresh_dir("run-determinism-c");
   ASSERT_EQ(run_walk(c, "--set sumo.seed=43").exit_code, 0);
   EXPECT_NE(read_text(a / "users.csv"), read_text(c / "users.csv"));  // SUMO's seed sets walking speeds

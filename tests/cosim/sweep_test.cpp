@@ -213,10 +213,11 @@ TEST(Sweep, FourPointsTimesTwoSeedsRunAndAggregateToTheMeanOfTheirSummaries) {
     EXPECT_NEAR(std::stod(csv[row][ci]), 12.7062 * s / std::sqrt(2.0), 1e-3 * std::max(1.0, s));
   }
   EXPECT_EQ(readings, (std::set<std::string>{"paper", "robust"}));
-  // Each run got its own seeds and one swarm thread.
+  // Each run got its own seeds, one swarm thread and the loop's sequential order (one core a run).
   const auto summary = read_json(out / "runs" / plan[2][0] / "summary.json");
   EXPECT_EQ(summary["seed"], 43);
   EXPECT_EQ(summary["config"]["run"]["threads"], 1);
+  EXPECT_EQ(summary["config"]["run"]["overlap_sumo"], false);
   EXPECT_EQ(summary["config"]["run"]["duration_s"], 10.0);
   // Rerunning finds everything done and writes the same aggregate.
   const std::string before = read_text(out / "sweep.csv");
