@@ -24,6 +24,12 @@ add_custom_target(cosim_build_info
   BYPRODUCTS ${build_info_cpp}
   VERBATIM)
 add_library(cosim STATIC ${cosim_sources} ${build_info_cpp})
+# The build id hashes the running executable at every start. Instrumented by the sanitizers, that SHA-256
+# of the sanitizer build's binary took 4 s of every process start (93 % of a `--version`), and the tests
+# start the binary hundreds of times; the hash is plain arithmetic on a buffer, tested in the release build.
+if(UAVCOSIM_SANITIZE)
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/build_id.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=all")
+endif()
 add_dependencies(cosim cosim_build_info)
 target_include_directories(cosim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Internal headers are named by their folder under src/ ("sumo/sumo_common.h"); they are not installed or public.

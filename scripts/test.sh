@@ -6,10 +6,16 @@
 # UAVCOSIM_REQUIRE_ALL=1 (CI sets it) makes every test that cannot run here a failure, not a skip.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each phase says how long it took, so that a slow CI points at its part.
+phase_start=$SECONDS
+phase_done() { echo "== $1 took $((SECONDS - phase_start)) s"; phase_start=$SECONDS; }
 scripts/setup.sh
+phase_done setup
 for preset in release asan fuzz; do
   echo "== $preset build"
   scripts/build.sh "$preset"
+  phase_done "$preset build"
   echo "== $preset tests"
   ctest --preset "$preset"
+  phase_done "$preset tests"
 done
