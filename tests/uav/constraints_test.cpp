@@ -109,6 +109,24 @@ TEST(BrakingBounds, AnOpeningPairsSpanIsTheDistancePlusBothBrakingDistances) {
 
 // ---- Separation --------------------------------------------------------------------------------
 
+// The filter decides most pairs by these two bounds instead of their witness (constraints.cpp), with a
+// margin of 1e-9 relative: they must hold for any geometry, here 100,000 random ones, and be tight for
+// a head-on pair (clearance) and an opening one (span), above.
+TEST(BrakingBounds, ClearanceIsAtLeastAndSpanAtMostTheDistanceLessOrPlusBothBrakingLengths) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> position(-300.0, 300.0), speed(-15.0, 15.0);
+  const double a = 5.0;
+  for (int trial = 0; trial < 100000; ++trial) {
+    const Eigen::Vector2d z(position(rng), position(rng));
+    const Eigen::Vector2d vi(speed(rng), speed(rng)), vj(speed(rng), speed(rng));
+    const Eigen::Vector2d e_i = braking_vector_m(vi, a), e_j = braking_vector_m(vj, a);
+    const double lengths_m = vi.squaredNorm() / (2 * a) + vj.squaredNorm() / (2 * a);
+    const double scale_m = z.norm() + lengths_m;
+    ASSERT_GE(braking_clearance_m(z, e_i, e_j), z.norm() - lengths_m - 1e-12 * scale_m) << trial;
+    ASSERT_LE(braking_span_m(z, e_i, e_j), z.norm() + lengths_m + 1e-12 * scale_m) << trial;
+  }
+}
+
 TEST(ConstraintFilter, TwoUavsHeadOnAtMaxSpeedNeverComeCloserThanD) {
   const DynamicsParams limits;
   SwarmState state = make_state({{0, 0}, {400, 0}});

@@ -151,6 +151,34 @@ double braking_span_m(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, cons
 
 ConstraintFilter::ConstraintFilter(ConstraintParams params) : params_(params) { params_.validate(); }
 
+namespace {
+// Cheap bounds that decide most pairs without their witness, with the decision the witness would give.
+// The braking parallelogram's points are z + α·e_i − β·e_j, α, β ∈ [0, 1], and ‖e‖ = ‖v‖²/(2a), so
+// ‖z‖ − ‖e_i‖ − ‖e_j‖ ≤ clearance and span ≤ ‖z‖ + ‖e_i‖ + ‖e_j‖ (the triangle inequality). A pair is
+// decided by a bound only when it clears the threshold by a margin far above the rounding of either
+// computation, so every output is bit-identical to testing every witness. Why: in a dense swarm most
+// pairs within reach are far from their bound, and the witness (four segment distances) dominated the
+// filter's cost at 300 UAVs.
+double margin_m(double scale_m) { return 1e-9 * scale_m + 1e-12; }
+
+// True when the clearance of (z, e_i, e_j) is surely ≥ `threshold_m`.
+bool clearance_surely_at_least(const Eigen::Vector2d& z, double ei_m, double ej_m, double threshold_m) {
+  const double need_m = threshold_m + ei_m + ej_m;
+  if (need_m <= 0.0) return false;  // never decided by the bound where the threshold is ≤ 0
+  const double with_margin_m = need_m + margin_m(need_m);
+  return z.squaredNorm() > with_margin_m * with_margin_m;
+}
+
+// True when the span of (z, e_i, e_j) is surely ≤ `threshold_m`.
+bool span_surely_at_most(const Eigen::Vector2d& z, double ei_m, double ej_m, double threshold_m) {
+  const double room_m = threshold_m - ei_m - ej_m - margin_m(threshold_m + ei_m + ej_m);
+  return room_m > 0.0 && z.squaredNorm() < room_m * room_m;
+}
+
+// ‖e‖ for the braking vector of velocity v: ‖v‖²/(2a).
+double braking_length_m(const Eigen::Vector2d& v, double a) { return v.squaredNorm() / (2.0 * a); }
+}  // namespace
+
 // Pairs in the order of their UAVs' positions (rank: place in order_), first UAV then second: the order
 // every pass visits them in, independent of the UAVs' indices.
 namespace {
@@ -308,6 +336,9 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
       const int i = pair.first, j = pair.second;
       const Eigen::Vector2d z = state.positions_m.col(i) + h * velocity_.col(i) -
                                 (state.positions_m.col(j) + h * velocity_.col(j));
+      if (clearance_surely_at_least(z, braking_length_m(velocity_.col(i), a), braking_length_m(velocity_.col(j), a),
+                                    pair.target_m))
+        continue;
       const Witness w = clearance_witness(z, braking_vector_m(velocity_.col(i), a), braking_vector_m(velocity_.col(j), a));
       if (w.value_m >= pair.target_m) continue;
       correct(pair, w, pair.target_m - w.value_m, 1.0);
@@ -319,6 +350,9 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
       const int i = pair.first, j = pair.second;
       const Eigen::Vector2d z = state.positions_m.col(i) + h * velocity_.col(i) -
                                 (state.positions_m.col(j) + h * velocity_.col(j));
+      if (span_surely_at_most(z, braking_length_m(velocity_.col(i), a), braking_length_m(velocity_.col(j), a),
+                              pair.target_m))
+        continue;
       const Witness w = span_witness(z, braking_vector_m(velocity_.col(i), a), braking_vector_m(velocity_.col(j), a));
       if (w.value_m <= pair.target_m) continue;
       correct(pair, w, w.value_m - pair.target_m, -1.0);
@@ -369,12 +403,18 @@ void ConstraintFilter::fall_back_to_braking(const SwarmState& state, const Eigen
     };
     for (const Pair& pair : separation_) {
       const Eigen::Vector2d z = next_q.col(pair.first) - next_q.col(pair.second);
+      if (clearance_surely_at_least(z, braking_length_m(next_v.col(pair.first), a),
+                                    braking_length_m(next_v.col(pair.second), a), pair.bound_m - kTolerance_m))
+        continue;
       const double c = braking_clearance_m(z, braking_vector_m(next_v.col(pair.first), a),
                                            braking_vector_m(next_v.col(pair.second), a));
       if (c < pair.bound_m - kTolerance_m) mark(pair);
     }
     for (const Pair& pair : links_) {
       const Eigen::Vector2d z = next_q.col(pair.first) - next_q.col(pair.second);
+      if (span_surely_at_most(z, braking_length_m(next_v.col(pair.first), a),
+                              braking_length_m(next_v.col(pair.second), a), pair.bound_m + kTolerance_m))
+        continue;
       const double s = braking_span_m(z, braking_vector_m(next_v.col(pair.first), a),
                                       braking_vector_m(next_v.col(pair.second), a));
       if (s > pair.bound_m + kTolerance_m) mark(pair);

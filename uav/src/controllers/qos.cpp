@@ -2,6 +2,7 @@
 
 #include "../check.h"
 #include "../parallel.h"
+#include "repulsion_candidates.h"
 #include "uav/spatial_grid.h"
 
 #include <algorithm>
@@ -151,6 +152,22 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
   for (int i = 0; i < m; ++i)
     if (s.alive[static_cast<std::size_t>(i)]) alive.push_back(i);
 
+  // R_i: a user below target pushes away the UAVs within range that are not connected to it (the
+  // paper), or only those on its serving UAV's channel, whose interference holds it back (co_channel).
+  const auto repulsion_weight = [&](std::size_t u) {
+    return qos.repulsion == RepulsionWeight::deficit
+               ? control.c1 * repulsion_deficit(in.qos.rate_mbps[u], users.target_rate_mbps[u])
+               : control.c1;
+  };
+  std::vector<std::uint8_t> pushes(static_cast<std::size_t>(n), 0);
+  for (int k = 0; k < n; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    pushes[u] = !in.qos.satisfied[u] && repulsion_weight(u) > 0.0 && !(co_channel && in.association.serving_uav[u] < 0);
+  }
+  // Who may be pushed, once per bin of pushing users (repulsion_candidates.h: the same sets and bits).
+  detail::RepulsionCandidates candidates;
+  candidates.build(user_at_m, pushes, alive_grid, s, range_m);
+
   // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent).
   struct Partial {
     Eigen::Matrix2Xd pull;
@@ -161,6 +178,7 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     Partial& p = partials[static_cast<std::size_t>(chunk)];
     p.pull = Eigen::Matrix2Xd::Zero(2, m);
     p.count.assign(static_cast<std::size_t>(m), 0);
+    std::vector<double> qx(candidates.longest()), qy(candidates.longest()), z2(candidates.longest());
     for (int k = begin; k < end; ++k) {
       const auto u = static_cast<std::size_t>(k);
       const Eigen::Vector2d x = user_at_m.col(k);
@@ -187,27 +205,27 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
         p.pull.col(attractor) += weight * sigma_gradient(x - s.positions_m.col(attractor), eps);
         ++p.count[static_cast<std::size_t>(attractor)];
       }
-      // R_i: a user below target pushes away the UAVs within range that are not connected to it (the
-      // paper), or only those on its serving UAV's channel, whose interference holds it back (co_channel).
-      if (in.qos.satisfied[u]) continue;
-      const double weight =
-          qos.repulsion == RepulsionWeight::deficit ? control.c1 * repulsion_deficit(rate_mbps, target_mbps) : control.c1;
-      if (!(weight > 0.0)) continue;
-      if (co_channel && serving < 0) continue;
+      if (!pushes[u]) continue;
+      const double weight = repulsion_weight(u);
       // Each pushed UAV's column gets its own sum over users in user order, so visiting the UAVs in the
-      // grid's order gives the same bits as visiting them in index order.
+      // list's order gives the same bits as visiting them in any other.
       const int pushed_channel = co_channel ? s.channels[static_cast<std::size_t>(serving)] : -1;
-      alive_grid.for_each_near(x.x(), x.y(), range_m, [&](int a) {
-        const int i = alive_grid.ids()[static_cast<std::size_t>(a)];
-        if (i == serving || i == attractor) return;
-        if (co_channel && s.channels[static_cast<std::size_t>(i)] != pushed_channel) return;
-        const Eigen::Vector2d z = x - s.positions_m.col(i);
-        const double z2 = z.squaredNorm();
-        if (z2 > range_sq) return;
-        // sigma_gradient(z, eps) written out (the same operations, inlined in this hot loop).
-        p.pull.col(i) -= weight * Eigen::Vector2d(z / std::sqrt(1.0 + eps * z2));
-        ++p.count[static_cast<std::size_t>(i)];
-      });
+      const detail::CandidateList& list = candidates.for_user(k);
+      const std::size_t count = list.id.size();
+      // sigma_gradient(z, eps) for every candidate, vectorised; then the exact per-pair tests.
+      detail::repulsion_kernel(list.x_m.data(), list.y_m.data(), count, x.x(), x.y(), eps, qx.data(), qy.data(), z2.data());
+      // Branch-free: a candidate outside the set subtracts +0.0, which leaves every double as it was
+      // (−0.0 included), and counts 0; one inside subtracts its term, as the per-pair query did.
+      double* const pull = p.pull.data();
+      int* const pushed = p.count.data();
+      for (std::size_t c = 0; c < count; ++c) {
+        const int i = list.id[c];
+        const bool in_set = i != serving && i != attractor && (!co_channel || list.channel[c] == pushed_channel) &&
+                            !(z2[c] > range_sq);
+        pull[2 * i] -= in_set ? weight * qx[c] : 0.0;
+        pull[2 * i + 1] -= in_set ? weight * qy[c] : 0.0;
+        pushed[i] += in_set ? 1 : 0;
+      }
     }
   });
   Eigen::Matrix2Xd pull = Eigen::Matrix2Xd::Zero(2, m);

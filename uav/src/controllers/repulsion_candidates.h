@@ -1,0 +1,59 @@
+#pragma once
+// The qos controller's repulsion set, found once per bin of users instead of once per user.
+//
+// A user below target pushes every alive UAV within the horizontal range r of it (qos.cpp). Asking the
+// UAV grid for each of 20,000 users cost more per pushed UAV than the push itself (a grid walk, an id
+// lookup and branches per candidate: ~15 ns a pair against ~3 ns for the interference sum's). Here the
+// pushing users are binned; each bin gets, once, the list of alive UAVs within r of its rectangle (a
+// superset of every one of its users' sets, structure of arrays), and each user runs a vectorised loop
+// over its bin's list (repulsion_kernel) before the exact per-pair tests. The pushed set of a user,
+// every term and the order in which each UAV's column sums them are those of the per-user query: the
+// outputs are bit-identical.
+
+#include "uav/spatial_grid.h"
+#include "uav/state.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace uav::detail {
+
+/// The alive UAVs that may lie within `range_m` of some user of a bin: coordinates [m], ids and channels.
+struct CandidateList {
+  std::vector<double> x_m, y_m;
+  std::vector<int> id, channel;
+};
+
+class RepulsionCandidates {
+ public:
+  /// Bins the users k with `pushes[k]` (at `user_at_m`, [m]) into squares of about range_m / 8 (larger
+  /// when the users are spread so far that the bins would outnumber 4·pushing users + 64), and lists for
+  /// each bin that holds one the alive UAVs of `alive_grid` (ids index `state`) within `range_m` of the
+  /// bin's square, with a margin against rounding, in increasing id order.
+  void build(const Eigen::Matrix2Xd& user_at_m, const std::vector<std::uint8_t>& pushes, const SpatialGrid& alive_grid,
+             const SwarmState& state, double range_m);
+
+  /// The list of user k's bin; k must be a pushing user of the last build.
+  [[nodiscard]] const CandidateList& for_user(int k) const;
+
+  /// The longest list [-] (scratch sizes).
+  [[nodiscard]] std::size_t longest() const { return longest_; }
+
+ private:
+  double x0_m_ = 0.0, y0_m_ = 0.0, side_m_ = 1.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<int> bin_of_user_;  // -1: not pushing
+  std::vector<int> list_of_bin_;  // -1: no pushing user there
+  std::vector<CandidateList> lists_;
+  std::size_t longest_ = 0;
+};
+
+/// For each candidate c < count: z = (x − xs[c], y − ys[c]), z2[c] = ‖z‖² and (qx, qy)[c] = z / sqrt(1 + ε‖z‖²)
+/// (the terms of sigma_gradient, in its operations and order). A branch-free loop that GCC vectorises
+/// (repulsion_kernel.cpp is compiled with -fno-math-errno, which changes no result).
+void repulsion_kernel(const double* xs, const double* ys, std::size_t count, double x, double y, double epsilon_per_m2,
+                      double* qx, double* qy, double* z2);
+
+}  // namespace uav::detail
