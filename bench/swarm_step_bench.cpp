@@ -3,6 +3,7 @@
 // Debian's libbenchmark is built without NDEBUG and says "Library was built as DEBUG"; that concerns
 // the harness only, our code is built -O3 -DNDEBUG (Release).
 
+#include "uav/approximate_interference.h"
 #include "uav/swarm.h"
 
 #include <benchmark/benchmark.h>
@@ -63,7 +64,8 @@ double count_pairs(const uav::Swarm& swarm, const uav::Users& users, double* rep
   return pairs;
 }
 
-void BM_SwarmStep(benchmark::State& bench) {
+// One swarm step per iteration; `tolerance` is radio.interference_tolerance (0: the exact sum).
+void run_swarm_steps(benchmark::State& bench, double tolerance) {
   const int users = static_cast<int>(bench.range(0));
   const int uavs = static_cast<int>(bench.range(1));
   Scene scene = make_scene(users, uavs);
@@ -71,6 +73,7 @@ void BM_SwarmStep(benchmark::State& bench) {
   uav::apply_reading(bench.range(3) == 0 ? uav::Reading::paper : uav::Reading::robust, params);
   params.fleet.capacity = std::max(80, 2 * users / uavs);
   params.threads = static_cast<int>(bench.range(2));  // 0: one per core
+  params.radio.interference_tolerance = tolerance;
   uav::Swarm swarm(params, scene.state);
   double t = 0.0;
   uav::StageTimes stages;
@@ -95,6 +98,17 @@ void BM_SwarmStep(benchmark::State& bench) {
   swarm.evaluate(scene.users, t);
   bench.counters["interference_pairs"] = count_pairs(swarm, scene.users, &repulsion_pairs);
   bench.counters["repulsion_pairs"] = repulsion_pairs;
+  if (params.radio.interference_tolerance > 0.0) {
+    // Of the interference pairs, the share still summed exactly (approximate_interference.h).
+    const uav::InterferenceStats& st = swarm.interference_stats();
+    const double pairs = static_cast<double>(st.exact_pairs + st.estimated_pairs);
+    bench.counters["exact_share"] = pairs > 0.0 ? static_cast<double>(st.exact_pairs) / pairs : 1.0;
+  }
+}
+void BM_SwarmStep(benchmark::State& bench) { run_swarm_steps(bench, 0.0); }
+// The fifth argument: radio.interference_tolerance in ‰.
+void BM_SwarmStepApproximate(benchmark::State& bench) {
+  run_swarm_steps(bench, static_cast<double>(bench.range(4)) / 1000.0);
 }
 
 // The interference sum's tight loop alone (ReceivedPowerTable::sum_at): one receiver against `uavs`
@@ -120,6 +134,35 @@ void BM_InterferenceSumPerPair(benchmark::State& bench) {
 }
 BENCHMARK(BM_InterferenceSumPerPair)->Arg(240)->Arg(800);
 
+// The rates stage alone (compute_rates) on the scene as made, exact (tolerance 0) or approximate
+// (radio.interference_tolerance = tolerance‰, approximate_interference.h, default tuning), one thread:
+// the stage without the controller's moves, so that the exact and approximate sums see the same users.
+void BM_RatesStage(benchmark::State& bench) {
+  const int users = static_cast<int>(bench.range(0));
+  const int uavs = static_cast<int>(bench.range(1));
+  Scene scene = make_scene(users, uavs);
+  uav::FleetParams fleet;
+  fleet.capacity = std::max(80, 2 * users / uavs);
+  uav::Association association;
+  uav::associate(scene.users, scene.state, fleet, association);
+  uav::RadioParams radio;
+  radio.interference_tolerance = static_cast<double>(bench.range(2)) / 1000.0;
+  const uav::ReceivedPowerTable power(radio, fleet.altitude_m);
+  uav::ApproximateInterference approximate;
+  uav::UserQos qos;
+  for (auto _ : bench) uav::compute_rates(scene.users, scene.state, association, radio, power, qos, 1, &approximate);
+  const uav::InterferenceStats& st = approximate.stats();
+  const double pairs = static_cast<double>(st.exact_pairs + st.estimated_pairs);
+  // The share of pairs still summed exactly, and the cell bounds evaluated (millions).
+  bench.counters["exact_share"] = pairs > 0.0 ? static_cast<double>(st.exact_pairs) / pairs : 1.0;
+  bench.counters["bound_tests_M"] = static_cast<double>(st.bound_tests) / 1e6;
+}
+BENCHMARK(BM_RatesStage)
+    ->ArgNames({"users", "uavs", "tolerance_permille"})
+    ->ArgsProduct({{20000}, {300}, {0, 10, 50, 200}})
+    ->ArgsProduct({{100000}, {1000}, {0, 10, 50, 200}})
+    ->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 // {users, UAVs, threads, reading (0 paper, 1 robust)}: the paper's scale, a 20,000-walker parade on
@@ -136,5 +179,14 @@ BENCHMARK(BM_SwarmStep)
     ->Args({20000, 300, 0, 1})
     ->Args({100000, 1000, 0, 0})
     ->Args({100000, 1000, 0, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same cases with the approximate interference sum (radio.interference_tolerance = ε, issue 16's
+// option, off by default): ε = 0.01 and 0.05, to compare the rates stage with the exact one above.
+BENCHMARK(BM_SwarmStepApproximate)
+    ->ArgNames({"users", "uavs", "threads", "reading", "tolerance_permille"})
+    ->ArgsProduct({{20000}, {300}, {1, 0}, {0, 1}, {10, 50}})
+    ->ArgsProduct({{100000}, {1000}, {0}, {0, 1}, {10, 50}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -6,6 +6,7 @@
 // bit for bit whatever the thread count: outputs of a seed never depend on the machine's cores.
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 #include <vector>
 
@@ -32,6 +33,34 @@ void for_each_chunk(int n, int threads, Fn&& fn) {
   pool.reserve(static_cast<std::size_t>(threads) - 1);
   for (int worker = 1; worker < threads; ++worker) pool.emplace_back(run, worker);
   run(0);
+}
+
+/// Calls fn(worker, task) once for every task in [0, tasks), on up to `threads` threads (0: one per
+/// core); worker ∈ [0, min(threads, tasks)) names the calling thread, for scratch buffers. Tasks are
+/// handed out in increasing order as threads free up (unequal tasks balance), so a task must not depend
+/// on which worker runs it or on what ran before: its result then does not depend on the thread count.
+template <class Fn>
+void for_each_task(int tasks, int threads, Fn&& fn) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::max(1, std::min(threads, tasks));
+  std::atomic<int> next{0};
+  auto run = [&](int worker) {
+    for (int task = next.fetch_add(1); task < tasks; task = next.fetch_add(1)) fn(worker, task);
+  };
+  if (threads <= 1) {
+    run(0);
+    return;
+  }
+  std::vector<std::jthread> pool;
+  pool.reserve(static_cast<std::size_t>(threads) - 1);
+  for (int worker = 1; worker < threads; ++worker) pool.emplace_back(run, worker);
+  run(0);
+}
+
+/// The worker count for_each_task(tasks, threads, …) uses.
+inline int task_workers(int tasks, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(threads, tasks));
 }
 
 }  // namespace uav::detail

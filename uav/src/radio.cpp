@@ -3,6 +3,7 @@
 #include "check.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -21,6 +22,7 @@ void RadioParams::validate() const {
   check_range("radio.env_a", env_a, 0.0, 100.0, true);
   check_range("radio.env_b", env_b, 0.0, 10.0, true);
   if (channels < 1 || channels > 1024) fail_param("radio.channels", channels, "must be an integer in [1, 1024]");
+  check_range("radio.interference_tolerance", interference_tolerance, 0.0, 0.2);
 }
 
 double elevation_deg(double horizontal_m, double altitude_m) {
@@ -107,7 +109,30 @@ ReceivedPowerTable::ReceivedPowerTable(const RadioParams& radio, double altitude
     values[static_cast<std::size_t>(i)] = received_power_mw(horizontal_m, altitude_m, radio);
   }
   samples_.resize(static_cast<std::size_t>(intervals));
-  for (std::size_t i = 0; i < samples_.size(); ++i) samples_[i] = {values[i], values[i + 1] - values[i]};
+  for (std::size_t i = 0; i < samples_.size(); ++i) {
+    samples_[i] = {values[i], values[i + 1] - values[i]};
+    if (!(values[i + 1] >= values[i])) non_increasing_ = false;
+  }
+  if (radio.interference_tolerance > 0.0 && non_increasing_) {
+    // box_bounds' envelope (radio.h). Only with the approximation on: the exact sum does not use it.
+    const int shift = 52 - envelope_mantissa_bits;
+    const auto bins = static_cast<std::size_t>(envelope_binades) << envelope_mantissa_bits;
+    const double w0 = std::exp2(std::floor(std::log2(altitude_sq_m2_)));
+    envelope_base_bits_ = std::bit_cast<std::uint64_t>(w0);
+    envelope_cap_w_ = std::bit_cast<double>(envelope_base_bits_ + ((static_cast<std::uint64_t>(bins) - 1) << shift));
+    envelope_.resize(bins + 1);
+    for (std::size_t i = 0; i < bins; ++i) {
+      const double w = std::bit_cast<double>(envelope_base_bits_ + (static_cast<std::uint64_t>(i) << shift));
+      envelope_[i] = lerp(altitude_m_ / std::sqrt(w) * static_cast<double>(intervals_));
+    }
+    envelope_[bins] = 0.0;
+  }
+  // The approximate sum's bound (approximate_interference.h) rests on P_r not growing with distance;
+  // refuse it here, where the radio is first turned into powers, rather than return unbounded rates.
+  if (radio.interference_tolerance > 0.0 && !non_increasing_)
+    detail::fail_param("radio.interference_tolerance", radio.interference_tolerance,
+                       "needs a received power that does not grow with distance, and with these radio parameters "
+                       "it does (η_LoS > η_NLoS); use 0, the exact sum");
 }
 
 }  // namespace uav

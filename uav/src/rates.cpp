@@ -1,5 +1,7 @@
 #include "uav/rates.h"
 
+#include "uav/approximate_interference.h"
+
 #include "parallel.h"
 
 #include <algorithm>
@@ -10,7 +12,13 @@
 namespace uav {
 
 void compute_rates(const Users& users, const SwarmState& state, const Association& association,
-                   const RadioParams& radio, const ReceivedPowerTable& power, UserQos& out, int threads) {
+                   const RadioParams& radio, const ReceivedPowerTable& power, UserQos& out, int threads,
+                   ApproximateInterference* approximate) {
+  if (radio.interference_tolerance > 0.0) {
+    ApproximateInterference temporary;
+    (approximate ? *approximate : temporary).compute(users, state, association, radio, power, out, threads);
+    return;
+  }
   const int n = users.size();
   const int m = state.size();
   out.sinr_db.assign(static_cast<std::size_t>(n), -std::numeric_limits<double>::infinity());

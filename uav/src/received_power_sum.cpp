@@ -1,4 +1,5 @@
-// ReceivedPowerTable::sum_at (radio.h), the interference sum's inner loop, in a file of its own: it is
+// ReceivedPowerTable::sum_at and box_bounds (radio.h), the interference sums' inner loops, in a file of
+// their own: it is
 // compiled with -fno-math-errno (uav/CMakeLists.txt) so that GCC may vectorise std::sqrt (sqrtpd); with
 // errno semantics it must keep a scalar call path for negative arguments, which cannot occur here
 // (H² + d² > 0). The results are the same correctly rounded square roots either way.
@@ -6,7 +7,9 @@
 #include "uav/radio.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace uav {
 
@@ -28,6 +31,38 @@ double ReceivedPowerTable::sum_at(const double* xs, const double* ys, std::size_
     for (std::size_t j = 0; j < len; ++j) total += lerp(scaled[j]);
   }
   return total;
+}
+
+void ReceivedPowerTable::box_bounds(const double* xs, const double* ys, std::size_t count, double x0, double x1,
+                                    double y0, double y1, double* hi, double* lo) const {
+  constexpr std::size_t block = 128;
+  alignas(64) std::uint64_t near_bin[block];
+  alignas(64) std::uint64_t far_bin[block];
+  const double h2 = altitude_sq_m2_, cap = envelope_cap_w_;
+  const std::uint64_t base = envelope_base_bits_;
+  constexpr int shift = 52 - envelope_mantissa_bits;
+  for (std::size_t first = 0; first < count; first += block) {
+    const std::size_t len = std::min(block, count - first);
+    const double* bx = xs + first;
+    const double* by = ys + first;
+    // Vectorised: w = H² + ρ² at the box's nearest and farthest points (the expression of at_sq's
+    // argument, h2 + (dx² + dy²)), clamped to the last bin, and their bins.
+    for (std::size_t j = 0; j < len; ++j) {
+      const double near_x = std::max(std::max(x0 - bx[j], bx[j] - x1), 0.0);
+      const double near_y = std::max(std::max(y0 - by[j], by[j] - y1), 0.0);
+      const double far_x = std::max(bx[j] - x0, x1 - bx[j]);
+      const double far_y = std::max(by[j] - y0, y1 - by[j]);
+      const double near_w = std::min(h2 + (near_x * near_x + near_y * near_y), cap);
+      const double far_w = std::min(h2 + (far_x * far_x + far_y * far_y), cap);
+      near_bin[j] = (std::bit_cast<std::uint64_t>(near_w) - base) >> shift;
+      far_bin[j] = (std::bit_cast<std::uint64_t>(far_w) - base) >> shift;
+    }
+    // P at the near bin's lower edge bounds the power from above, at the far bin's upper edge from below.
+    for (std::size_t j = 0; j < len; ++j) {
+      hi[first + j] = envelope_[near_bin[j]];
+      lo[first + j] = envelope_[far_bin[j] + 1];
+    }
+  }
 }
 
 }  // namespace uav

@@ -161,7 +161,7 @@ void Swarm::evaluate(const Users& users, double now_s, double users_time_s) {
   last_times_.associate_s = seconds_since(start);
 
   start = Clock::now();
-  compute_rates(users, state_, association_, params_.radio, power_, qos_, params_.threads);
+  compute_rates(users, state_, association_, params_.radio, power_, qos_, params_.threads, &approximate_);
   last_times_.rates_s = seconds_since(start);
 
   users_ = &users;

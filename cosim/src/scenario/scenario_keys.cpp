@@ -284,6 +284,12 @@ const std::vector<Binding>& bindings() {
                      [](Scenario& s) -> double& { return s.swarm.radio.env_b; }));
     b.push_back(integer("radio", "channels", "-", "Orthogonal channels K (0 is the default channel), [1, 1024].",
                         [](Scenario& s) -> int& { return s.swarm.radio.channels; }));
+    b.push_back(real("radio", "interference_tolerance", "-",
+                     "Relative error ε allowed in each user's interference sum, [0, 0.2]; 0 (the default) is the "
+                     "exact sum (the paper). Above 0, an approximation, off by default: far UAVs share one "
+                     "estimate per cell of users, and every interference is within ε, every rate within "
+                     "ε/(1 − ε), of the exact sum's (docs/model.md, Approximate interference).",
+                     [](Scenario& s) -> double& { return s.swarm.radio.interference_tolerance; }));
     // [qos]
     b.push_back(real("qos", "premium_target_mbps", "Mbps", "Target of premium users without a qos.target_mbps vType param (or target_mbps in a users file), > 0.",
                      [](Scenario& s) -> double& { return s.qos.premium_target_mbps; }));

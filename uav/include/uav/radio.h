@@ -7,6 +7,7 @@
 /// apart; the elevation angle is θ = atan(H/d) in degrees (90° straight below the UAV).
 
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct RadioParams {
   double env_b = 0.43;             ///< b, Al-Hourani environment constant [1/deg], (0, 10].
   int channels = 8;                ///< K, orthogonal channels [-], [1, 1024]; 0 is the default channel. Table 1
                                    ///< gives none; the paper's crowd experiment switches 7 UAVs, so K ≥ 8.
+  double interference_tolerance = 0.0;  ///< ε, relative error allowed in each user's interference sum [-],
+                                        ///< [0, 0.2]; 0 = the exact sum (the paper). Not the paper's: an
+                                        ///< approximation for city scale (approximate_interference.h), off by
+                                        ///< default; every rate is then within ε/(1 − ε) of the exact one.
 
   /// Throws std::invalid_argument naming the field ("radio.<field>") when out of range or not finite.
   void validate() const;
@@ -85,6 +90,9 @@ struct LinkBudget {
 /// rather than sin²θ keeps enough samples at the low elevations where line of sight is lost.
 class ReceivedPowerTable {
  public:
+  /// Tabulates P_r for `radio` at `altitude_m` [m] over `intervals` (≥ 16) steps of u. Throws
+  /// std::invalid_argument naming radio.interference_tolerance when that is on (> 0) and the table is not
+  /// non_increasing_in_distance(): its error bound would not hold.
   ReceivedPowerTable(const RadioParams& radio, double altitude_m, int intervals = 16384);
 
   /// P_r [mW] at squared horizontal distance `horizontal_sq_m2` [m²].
@@ -101,7 +109,25 @@ class ReceivedPowerTable {
   /// allocation.
   [[nodiscard]] double sum_at(const double* xs, const double* ys, std::size_t count, double x, double y) const;
 
+  /// Bounds for the approximate interference sum (approximate_interference.h), available when the table
+  /// was built with radio.interference_tolerance > 0 (has_bounds()). For each of the `count`
+  /// transmitters at (`xs[j]`, `ys[j]`) [m] and the box [x0, x1] × [y0, y1] [m]: hi[j] ≥ at_sq(ρ²) ≥ lo[j]
+  /// [mW] for every receiver in the box at horizontal distance ρ (to a relative 1e-15, the rounding of a
+  /// look-up where two samples meet). Why: the bounds come from a monotone envelope of at_sq indexed by the
+  /// bits of w = H² + ρ², for the box's least and greatest ρ, so that a bound costs no square root and
+  /// no division (at_sq costs one of each): they are at most 2^−10 in w (≲ 0.4 % in P) looser than
+  /// at_sq at those distances. Vectorised as sum_at; no allocation.
+  void box_bounds(const double* xs, const double* ys, std::size_t count, double x0, double x1, double y0, double y1,
+                  double* hi, double* lo) const;
+  [[nodiscard]] bool has_bounds() const { return !envelope_.empty(); }
+
   [[nodiscard]] double altitude_m() const { return altitude_m_; }
+
+  /// True when the samples never decrease with u, so that at_sq never increases with the distance
+  /// (beyond a rounding of one ulp where two samples meet). It holds whenever η_NLoS ≥ η_LoS (F(u) is
+  /// then a product of non-decreasing factors) and may fail otherwise. Why: the approximate interference
+  /// sum bounds a cell's received powers by those at its nearest and farthest points, which needs it.
+  [[nodiscard]] bool non_increasing_in_distance() const { return non_increasing_; }
 
  private:
   // The table at x = u·intervals ∈ [0, intervals]: v[i] + t·(v[i+1] − v[i]), t = x − i.
@@ -120,7 +146,19 @@ class ReceivedPowerTable {
   double altitude_m_;
   double altitude_sq_m2_;
   int intervals_;
+  bool non_increasing_ = true;
   std::vector<Sample> samples_;  // i = 0..intervals − 1
+
+  // The envelope of box_bounds: bins of w = H² + ρ² [m²] from w_0, the power of two at or below H², to
+  // w_0·2^envelope_binades, each 2^−envelope_mantissa_bits of its binade wide, so that a bin's index is
+  // the bits of w less those of w_0, shifted right (positive doubles order as their bits).
+  // envelope_[i] = P_r at bin i's lower edge (lerp of H/sqrt(w)·N there, the expression of at_sq);
+  // envelope_[bins] = 0 (beyond the last bin).
+  static constexpr int envelope_mantissa_bits = 10;
+  static constexpr int envelope_binades = 40;
+  std::uint64_t envelope_base_bits_ = 0;  // bits of w_0
+  double envelope_cap_w_ = 0.0;           // lower edge of the last bin: larger w are clamped to it
+  std::vector<double> envelope_;
 };
 
 }  // namespace uav

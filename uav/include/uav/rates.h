@@ -20,9 +20,15 @@ struct UserQos {
   std::vector<std::uint8_t> satisfied;  ///< 1 when rate ≥ the user's target.
 };
 
+class ApproximateInterference;
+
 /// Computes SINR and rate of every user. `power` must be built for the same radio and altitude.
 /// `threads`: worker threads (0: one per core); the result does not depend on it.
+/// With radio.interference_tolerance = 0 (the default) the interference sum is exact; above 0 it is the
+/// approximate sum of approximate_interference.h, run in `approximate` (its buffers and counters; null:
+/// a temporary one), and `approximate` is not touched otherwise.
 void compute_rates(const Users& users, const SwarmState& state, const Association& association,
-                   const RadioParams& radio, const ReceivedPowerTable& power, UserQos& out, int threads = 1);
+                   const RadioParams& radio, const ReceivedPowerTable& power, UserQos& out, int threads = 1,
+                   ApproximateInterference* approximate = nullptr);
 
 }  // namespace uav

@@ -12,6 +12,7 @@
 /// The swarm never branches on a mode: the controller (controller.h) named by control.mode is made by
 /// its registered factory (controller_registry.h), or handed in.
 
+#include "uav/approximate_interference.h"
 #include "uav/association.h"
 #include "uav/channels.h"
 #include "uav/control_params.h"
@@ -114,6 +115,9 @@ class Swarm {
   /// The controller flying this swarm.
   [[nodiscard]] const Controller& controller() const { return *controller_; }
   [[nodiscard]] const StageTimes& last_times() const { return last_times_; }
+  /// Counters of the last rates stage's approximate interference sum (radio.interference_tolerance > 0;
+  /// all 0 with the exact sum).
+  [[nodiscard]] const InterferenceStats& interference_stats() const { return approximate_.stats(); }
   [[nodiscard]] const StageTimes& total_times() const { return total_times_; }
 
  private:
@@ -123,6 +127,7 @@ class Swarm {
   SwarmParams params_;
   SwarmState state_;
   ReceivedPowerTable power_;
+  ApproximateInterference approximate_;  // buffers of the approximate interference sum, when on
   std::unique_ptr<Controller> controller_;
   Association association_;
   UserQos qos_;
