@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -156,6 +157,22 @@ void BM_RatesStage(benchmark::State& bench) {
   // The share of pairs still summed exactly, and the cell bounds evaluated (millions).
   bench.counters["exact_share"] = pairs > 0.0 ? static_cast<double>(st.exact_pairs) / pairs : 1.0;
   bench.counters["bound_tests_M"] = static_cast<double>(st.bound_tests) / 1e6;
+  if (radio.interference_tolerance > 0.0) {
+    // The error against the exact sum, after the timed loop: the largest relative rate error (the bound
+    // is ε/(1 − ε)) and the satisfaction flags that differ.
+    uav::RadioParams exact_radio = radio;
+    exact_radio.interference_tolerance = 0.0;
+    const uav::ReceivedPowerTable exact_power(exact_radio, fleet.altitude_m);
+    uav::UserQos exact;
+    uav::compute_rates(scene.users, scene.state, association, exact_radio, exact_power, exact, 1);
+    double worst = 0.0, flipped = 0.0;
+    for (std::size_t k = 0; k < exact.rate_mbps.size(); ++k) {
+      if (exact.rate_mbps[k] > 0.0) worst = std::max(worst, std::abs(qos.rate_mbps[k] / exact.rate_mbps[k] - 1.0));
+      if (qos.satisfied[k] != exact.satisfied[k]) flipped += 1.0;
+    }
+    bench.counters["max_rate_error"] = worst;
+    bench.counters["flipped"] = flipped;
+  }
 }
 BENCHMARK(BM_RatesStage)
     ->ArgNames({"users", "uavs", "tolerance_permille"})

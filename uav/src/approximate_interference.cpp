@@ -14,7 +14,7 @@ namespace uav {
 namespace {
 
 // Relative margin on the far test: absorbs the rounding of the two look-ups (at most one ulp where two
-// samples meet), of the bounds, of the estimate and of the lower bound L_T (a sum of M terms), each
+// samples meet), of the bounds, of the estimate and of the lower bound L_B (a sum of M terms), each
 // ~1e-16 relative, so that every far term's error stays within its share of ε.
 constexpr double far_test_margin = 1e-9;
 
@@ -281,15 +281,14 @@ void ApproximateInterference::build_tree(const Users& users, int channel) {
 
 // What every cell of one task needs.
 struct ApproximateInterference::Context {
-  const Task& task;
   Worker& w;
   InterferenceStats& stats;
   const SwarmState& state;
   const RadioParams& radio;
   const ReceivedPowerTable& power;
-  int top_users = 0;      // users of the task cell
-  double tol_rel = 0.0;   // far when hi − lo ≤ max(tol_rel·lo, tol_abs): 2ε(1 − θ)(1 − margin)
-  double tol_abs = 0.0;   // 2εθ·L_T/M·(1 − margin) [mW]
+  int top_users = 0;        // users of the task cell
+  double tol_rel = 0.0;     // far when hi − lo ≤ max(tol_rel·lo, abs_per_mw·L_c): 2ε(1 − θ)(1 − margin)
+  double abs_per_mw = 0.0;  // 2εθ/M·(1 − margin)
   double noise_mw = 0.0;
 };
 
@@ -301,27 +300,11 @@ void ApproximateInterference::run_task(const Task& task, Worker& w, Interference
   const View all{uav_x_.data() + uav_first, uav_y_.data() + uav_first, uav_index_.data() + uav_first, uav_count};
   const Cell& top = cells_[static_cast<std::size_t>(task.cell)];
 
-  // L_T: a lower bound on every user's interference in the task cell, for the absolute test.
   const double theta = tuning_.budget_share;
-  double lower_bound = 0.0;
-  if (theta > 0.0 && uav_count > 1) {
-    w.hi.resize(uav_count);
-    w.lo.resize(uav_count);
-    power.box_bounds(all.x, all.y, uav_count, top.x0, top.x1, top.y0, top.y1, w.hi.data(), w.lo.data());
-    double sum = 0.0, largest = 0.0;
-    for (std::size_t j = 0; j < uav_count; ++j) {
-      sum += w.lo[j];
-      largest = std::max(largest, w.lo[j]);
-    }
-    stats.bound_tests += static_cast<std::int64_t>(uav_count);
-    lower_bound = std::max(0.0, sum - largest);
-  }
-  Context ctx{task, w, stats, state, radio, power};
+  Context ctx{w, stats, state, radio, power};
   ctx.top_users = top.user_end - top.user_begin;
   ctx.tol_rel = 2.0 * epsilon_ * (1.0 - theta) * (1.0 - far_test_margin);
-  ctx.tol_abs = uav_count > 0 ? 2.0 * epsilon_ * theta * lower_bound / static_cast<double>(uav_count) *
-                                    (1.0 - far_test_margin)
-                              : 0.0;
+  ctx.abs_per_mw = uav_count > 0 ? 2.0 * epsilon_ * theta / static_cast<double>(uav_count) * (1.0 - far_test_margin) : 0.0;
   ctx.noise_mw = dbm_to_mw(radio.noise_dbm);
 
   // The cells from the root to the task cell: the task filters the UAVs through its ancestors itself.
@@ -329,10 +312,11 @@ void ApproximateInterference::run_task(const Task& task, Worker& w, Interference
   for (int a = task.cell; a >= 0; a = cells_[static_cast<std::size_t>(a)].parent) w.chain.push_back(a);
   std::reverse(w.chain.begin(), w.chain.end());
   if (w.levels.size() < w.chain.size() + 2 * code_bits + 2) w.levels.resize(w.chain.size() + 2 * code_bits + 2);
-  visit(ctx, w.chain.front(), 0, all, 0.0);
+  visit(ctx, w.chain.front(), 0, all, 0.0, {});
 }
 
-void ApproximateInterference::visit(Context& ctx, int id, std::size_t depth, View input, double far_parent) {
+void ApproximateInterference::visit(Context& ctx, int id, std::size_t depth, View input, double far_parent,
+                                    LowerBound above) {
   Worker& w = ctx.w;
   Level& level = w.levels[depth];
   const Cell& cell = cells_[static_cast<std::size_t>(id)];
@@ -342,7 +326,8 @@ void ApproximateInterference::visit(Context& ctx, int id, std::size_t depth, Vie
   level.input = input;
   level.tested = !(leaf && cell_users < tuning_.min_test_users);
   View output = input;
-  double added = 0.0;  // A_c: the estimates of the UAVs far for this cell, in UAV order
+  double added = 0.0;       // A_c: the estimates of the UAVs far for this cell, in UAV order
+  LowerBound far_lo = above;  // and their lower bounds, for the cells below
   if (level.tested) {
     // Every candidate's bounds for this cell (vectorised), then, in UAV order, far ones added to A_c
     // and the others passed on.
@@ -353,15 +338,29 @@ void ApproximateInterference::visit(Context& ctx, int id, std::size_t depth, Vie
     level.y.resize(input.n);
     level.id.resize(input.n);
     ctx.power.box_bounds(input.x, input.y, input.n, cell.x0, cell.x1, cell.y0, cell.y1, level.hi.data(), level.lo.data());
+    // L_c, a lower bound on the interference of each of the cell's users: the lower bounds of every
+    // term (the far ones' from the cell where they were far, the candidates' from this one), less the
+    // largest (which may be the server's).
+    double tol_abs = 0.0;
+    if (ctx.abs_per_mw > 0.0) {
+      double sum = above.sum_mw, largest = above.largest_mw;
+      for (std::size_t i = 0; i < input.n; ++i) {
+        sum += level.lo[i];
+        largest = std::max(largest, level.lo[i]);
+      }
+      tol_abs = ctx.abs_per_mw * std::max(0.0, sum - largest);
+    }
     // Branch-free (far or not is a coin toss near the boundary of the near region): every candidate is
-    // written at `kept`, which advances only past those not far; adding 0.0 leaves the sum's bits as
+    // written at `kept`, which advances only past those not far; adding 0.0 leaves the sums' bits as
     // they are.
     std::size_t kept = 0;
     for (std::size_t i = 0; i < input.n; ++i) {
       const double hi = level.hi[i], lo = level.lo[i];
-      const bool is_far = hi - lo <= std::max(ctx.tol_rel * lo, ctx.tol_abs);
+      const bool is_far = hi - lo <= std::max(ctx.tol_rel * lo, tol_abs);
       const double estimate = 0.5 * (hi + lo);
       added += is_far ? estimate : 0.0;
+      far_lo.sum_mw += is_far ? lo : 0.0;
+      far_lo.largest_mw = std::max(far_lo.largest_mw, is_far ? lo : 0.0);
       level.estimate[i] = is_far ? estimate : -1.0;  // −1: not far
       level.x[kept] = input.x[i];
       level.y[kept] = input.y[i];
@@ -374,11 +373,12 @@ void ApproximateInterference::visit(Context& ctx, int id, std::size_t depth, Vie
   }
   const double far_mw = far_parent + added;  // far_c = far_parent + A_c
   if (above_task) {
-    visit(ctx, w.chain[depth + 1], depth + 1, output, far_mw);
+    visit(ctx, w.chain[depth + 1], depth + 1, output, far_mw, far_lo);
     return;
   }
   if (!leaf) {
-    for (int child = cell.child_begin; child < cell.child_end; ++child) visit(ctx, child, depth + 1, output, far_mw);
+    for (int child = cell.child_begin; child < cell.child_end; ++child)
+      visit(ctx, child, depth + 1, output, far_mw, far_lo);
     return;
   }
 

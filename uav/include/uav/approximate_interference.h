@@ -16,8 +16,8 @@
 /// P_lo ≤ P(ρ_max) bounds of the table's P there (ReceivedPowerTable::box_bounds). The table's P never
 /// grows with the distance (ReceivedPowerTable::non_increasing_in_distance, checked), so every user of B
 /// receives from j a power p in [P_lo, P_hi]. j is *far* for B when
-///     P_hi − P_lo ≤ 2ε·max((1 − θ)·P_lo, θ·L_T / M),
-/// M the number of alive UAVs on the channel, θ = budget_share, L_T a lower bound on the interference of
+///     P_hi − P_lo ≤ 2ε·max((1 − θ)·P_lo, θ·L_B / M),
+/// M the number of alive UAVs on the channel, θ = budget_share, L_B a lower bound on the interference of
 /// every user of B (below). Each cell, from the root down, tests the UAVs that were far for none of its
 /// ancestors (vectorised, in UAV order): its users share the far ones' estimates (P_hi + P_lo)/2, each
 /// within (P_hi − P_lo)/2 of p, and it hands the others to its children. At a leaf, those left are
@@ -25,18 +25,20 @@
 /// leaf of fewer than `min_test_users` users takes every UAV that reaches it as near, untested (a test
 /// costs about as much as two exact terms).
 ///
-/// The bound. For a user k with serving UAV s: the near terms are exact, and each far term errs by at
-/// most ε(1 − θ)·P_lo ≤ ε(1 − θ)·p or by ε·θ·L_T/M. Summed over the at most M − 1 interferers,
-/// |I' − I| ≤ ε(1 − θ)·I + ε·θ·L_T ≤ ε·I, since L_T ≤ I. L_T belongs to a task cell T (below):
-/// L_T = Σ_j P_lo(T, j) − max_j P_lo(T, j) ≤ Σ_{j ≠ s} P_r(k, j) = I for every user k of T, whatever its
-/// server. The serving term never enters I': if s is near, the leaf's exact sum includes it and its exact
-/// P_r(k, s) is subtracted (as the exact path does); if s is far, the estimate it added on the way down
-/// (kept per cell of the path) is subtracted again. Then SINR' lies in [SINR/(1 + ε), SINR/(1 − ε)] and,
-/// log(1 + x) being concave and 0 at 0, the rate within −ε/(1 + ε) and +ε/(1 − ε) of the exact rate,
-/// relatively (docs/model.md writes the steps out). A margin of 1e-9 on the test absorbs the rounding of
-/// the look-ups (one ulp where two samples meet), of the bounds, of the estimate and of L_T. The bound is
-/// relative to the exact sum of the same table (itself within 1e-5 of the closed form, radio.h), for the
-/// sums of the same terms: adding them in another order differs by rounding (~1e-15 of I + P_r(k, s)).
+/// The bound. For a user k with serving UAV s: the near terms are exact, and a term far for cell B errs
+/// by at most ε(1 − θ)·P_lo ≤ ε(1 − θ)·p or by ε·θ·L_B/M. Summed over the at most M − 1 interferers,
+/// |I' − I| ≤ ε(1 − θ)·I + ε·θ·I = ε·I, since L_B ≤ I for every cell B on k's path. L_B = Σ_j lo_j −
+/// max_j lo_j over every UAV of the channel, lo_j the lower bound of j's term from B if j is a candidate
+/// of B, from the ancestor where j was far otherwise: at most Σ_{j ≠ s} P_r(k, j) = I for every user k
+/// of B, whatever its server. The serving term never enters I': if s is near, the leaf's exact sum
+/// includes it and its exact P_r(k, s) is subtracted (as the exact path does); if s is far, the estimate
+/// it added on the way down (kept per cell of the path) is subtracted again. Then SINR' lies in
+/// [SINR/(1 + ε), SINR/(1 − ε)] and, log(1 + x) being concave and 0 at 0, the rate within −ε/(1 + ε)
+/// and +ε/(1 − ε) of the exact rate, relatively (docs/model.md writes the steps out). A margin of 1e-9 on
+/// the test absorbs the rounding of the look-ups (one ulp where two samples meet), of the bounds, of the
+/// estimate and of L_B. The bound is relative to the exact sum of the same table (itself within 1e-5 of
+/// the closed form, radio.h), for the sums of the same terms: adding them in another order differs by
+/// rounding (~1e-15 of I + P_r(k, s)).
 ///
 /// Order of the sums (fixed: the result is deterministic and does not depend on `threads`):
 ///     far_c  = far_parent + A_c down the path root → k's leaf (0 above the root), A_c the estimates of
@@ -133,9 +135,13 @@ class ApproximateInterference {
   struct Worker {
     std::vector<int> chain;     // cells from the root to the task cell
     std::vector<Level> levels;  // by depth
-    std::vector<double> hi, lo;
   };
   struct Context;
+  // The lower bounds of the terms already far for a cell's ancestors: their sum and largest [mW].
+  struct LowerBound {
+    double sum_mw = 0.0;
+    double largest_mw = 0.0;
+  };
 
   // Sorts the channel's served users into quadtree order and appends its cells and task cells.
   void build_tree(const Users& users, int channel);
@@ -144,7 +150,7 @@ class ApproximateInterference {
                 const RadioParams& radio, const ReceivedPowerTable& power);
   // The cell at `depth` of the path, given the UAVs not far for any cell above it and far_parent [mW];
   // then its children, or its users.
-  void visit(Context& ctx, int id, std::size_t depth, View input, double far_parent);
+  void visit(Context& ctx, int id, std::size_t depth, View input, double far_parent, LowerBound above);
 
   ApproximateInterferenceTuning tuning_;
   InterferenceStats stats_;
