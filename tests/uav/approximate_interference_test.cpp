@@ -146,6 +146,42 @@ bool same_qos(const UserQos& a, const UserQos& b) {
 // error of a few ulps of the total (I + S); the bound is on the sums of the same terms in real arithmetic.
 double rounding_slack(double interference_mw, double signal_mw) { return 1e-12 * (interference_mw + signal_mw); }
 
+TEST(ApproximateInterference, BoxBoundsEncloseThePowerAtEveryPointOfTheBox) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coord(-5000.0, 5000.0), size(0.0, 300.0), unit(0.0, 1.0);
+  for (double altitude : {30.0, 100.0, 128.0, 400.0}) {
+    for (const RadioParams& base : {RadioParams{}, dense_urban()}) {
+      const ReceivedPowerTable power(with_tolerance(base, 0.05), altitude);
+      ASSERT_TRUE(power.has_bounds());
+      std::vector<double> xs(64), ys(64), hi(64), lo(64);
+      for (int box = 0; box < 200; ++box) {
+        const double x0 = coord(rng), y0 = coord(rng);
+        const double x1 = x0 + (box % 5 == 0 ? 0.0 : size(rng)), y1 = y0 + (box % 7 == 0 ? 0.0 : size(rng));
+        for (std::size_t j = 0; j < xs.size(); ++j) {
+          // Some inside the box, most around it, a few very far.
+          xs[j] = j % 8 == 0 ? x0 + unit(rng) * (x1 - x0) : (j % 8 == 1 ? 1e7 * unit(rng) : coord(rng));
+          ys[j] = j % 8 == 0 ? y0 + unit(rng) * (y1 - y0) : coord(rng);
+        }
+        power.box_bounds(xs.data(), ys.data(), xs.size(), x0, x1, y0, y1, hi.data(), lo.data());
+        for (int point = 0; point < 20; ++point) {
+          const double x = point == 0 ? x0 : (point == 1 ? x1 : x0 + unit(rng) * (x1 - x0));
+          const double y = point == 0 ? y0 : (point == 1 ? y1 : y0 + unit(rng) * (y1 - y0));
+          for (std::size_t j = 0; j < xs.size(); ++j) {
+            const double dx = xs[j] - x, dy = ys[j] - y;
+            const double p = power.at_sq(dx * dx + dy * dy);
+            ASSERT_LE(lo[j], p * (1.0 + 1e-15)) << "H = " << altitude << ", box " << box << ", UAV " << j;
+            ASSERT_GE(hi[j], p * (1.0 - 1e-15)) << "H = " << altitude << ", box " << box << ", UAV " << j;
+            ASSERT_LE(hi[j], 1.02 * power.at_sq(std::pow(std::max({x0 - xs[j], xs[j] - x1, 0.0}), 2) +
+                                                std::pow(std::max({y0 - ys[j], ys[j] - y1, 0.0}), 2)) +
+                                 1e-300)
+                << "the envelope is at most a bin looser than the table";
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST(ApproximateInterference, EveryUsersInterferenceIsWithinTheToleranceOfTheExactSum) {
   const Scene s = make_scene();
   ASSERT_GT(served_count(s), 4000);

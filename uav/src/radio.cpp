@@ -117,7 +117,8 @@ ReceivedPowerTable::ReceivedPowerTable(const RadioParams& radio, double altitude
     // box_bounds' envelope (radio.h). Only with the approximation on: the exact sum does not use it.
     const int shift = 52 - envelope_mantissa_bits;
     const auto bins = static_cast<std::size_t>(envelope_binades) << envelope_mantissa_bits;
-    const double w0 = std::exp2(std::floor(std::log2(altitude_sq_m2_)));
+    double w0 = std::exp2(std::floor(std::log2(altitude_sq_m2_)));
+    if (w0 > altitude_sq_m2_) w0 *= 0.5;  // log2 rounded up to an integer: every w must be ≥ w_0
     envelope_base_bits_ = std::bit_cast<std::uint64_t>(w0);
     envelope_cap_w_ = std::bit_cast<double>(envelope_base_bits_ + ((static_cast<std::uint64_t>(bins) - 1) << shift));
     envelope_.resize(bins + 1);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 
@@ -35,6 +36,7 @@ double ReceivedPowerTable::sum_at(const double* xs, const double* ys, std::size_
 
 void ReceivedPowerTable::box_bounds(const double* xs, const double* ys, std::size_t count, double x0, double x1,
                                     double y0, double y1, double* hi, double* lo) const {
+  assert(has_bounds());
   constexpr std::size_t block = 128;
   alignas(64) std::uint64_t near_bin[block];
   alignas(64) std::uint64_t far_bin[block];
