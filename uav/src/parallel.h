@@ -16,6 +16,20 @@ inline constexpr int user_chunk = 2048;
 
 inline int chunk_count(int n) { return (n + user_chunk - 1) / user_chunk; }
 
+/// Runs run(worker) for worker = 0 … threads − 1, worker 0 on the calling thread, the others each on a
+/// thread of its own; returns when all have.
+template <class Run>
+void run_workers(int threads, Run& run) {
+  if (threads <= 1) {
+    run(0);
+    return;
+  }
+  std::vector<std::jthread> pool;
+  pool.reserve(static_cast<std::size_t>(threads) - 1);
+  for (int worker = 1; worker < threads; ++worker) pool.emplace_back(run, worker);
+  run(0);
+}
+
 /// Calls fn(chunk, begin, end) for every chunk of [0, n), on up to `threads` threads (0: one per core).
 template <class Fn>
 void for_each_chunk(int n, int threads, Fn&& fn) {
@@ -25,14 +39,13 @@ void for_each_chunk(int n, int threads, Fn&& fn) {
   auto run = [&](int worker) {
     for (int c = worker; c < chunks; c += threads) fn(c, c * user_chunk, std::min(n, (c + 1) * user_chunk));
   };
-  if (threads <= 1) {
-    run(0);
-    return;
-  }
-  std::vector<std::jthread> pool;
-  pool.reserve(static_cast<std::size_t>(threads) - 1);
-  for (int worker = 1; worker < threads; ++worker) pool.emplace_back(run, worker);
-  run(0);
+  run_workers(threads, run);
+}
+
+/// The worker count for_each_task(tasks, threads, …) uses.
+inline int task_workers(int tasks, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(threads, tasks));
 }
 
 /// Calls fn(worker, task) once for every task in [0, tasks), on up to `threads` threads (0: one per
@@ -41,26 +54,12 @@ void for_each_chunk(int n, int threads, Fn&& fn) {
 /// on which worker runs it or on what ran before: its result then does not depend on the thread count.
 template <class Fn>
 void for_each_task(int tasks, int threads, Fn&& fn) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, tasks));
+  threads = task_workers(tasks, threads);
   std::atomic<int> next{0};
   auto run = [&](int worker) {
     for (int task = next.fetch_add(1); task < tasks; task = next.fetch_add(1)) fn(worker, task);
   };
-  if (threads <= 1) {
-    run(0);
-    return;
-  }
-  std::vector<std::jthread> pool;
-  pool.reserve(static_cast<std::size_t>(threads) - 1);
-  for (int worker = 1; worker < threads; ++worker) pool.emplace_back(run, worker);
-  run(0);
-}
-
-/// The worker count for_each_task(tasks, threads, …) uses.
-inline int task_workers(int tasks, int threads) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, std::min(threads, tasks));
+  run_workers(threads, run);
 }
 
 }  // namespace uav::detail
