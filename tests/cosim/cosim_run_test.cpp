@@ -385,6 +385,14 @@ TEST(CosimBadInput, BadTomlUnknownKeysAndOutOfRangeValuesAreNamed) {
   expect_refused("run '" + walk_scenario + "' --out '" + out + "' --set uav.min_separation_m=500", dir / "out", {"uav.min_separation_m"});
   expect_refused("run '" + walk_scenario + "' --out '" + out + "' --set radio.bandwidth_hz=nan", dir / "out", {"radio.bandwidth_hz"});
   expect_refused("run '" + walk_scenario + "' --out '" + out + "' --set uav.count=0", dir / "out", {"[uav] count"});
+  // Out of range, and (a radio whose power grows with distance) the approximate interference sum's bound
+  // not holding: both refused when the scenario loads, before anything is written.
+  expect_refused("run '" + walk_scenario + "' --out '" + out + "' --set radio.interference_tolerance=0.5", dir / "out",
+                 {"radio.interference_tolerance = 0.5", "must be in [0, 0.2]"});
+  expect_refused("run '" + walk_scenario + "' --out '" + out +
+                     "' --set radio.interference_tolerance=0.05 --set radio.eta_los_db=30",
+                 dir / "out", {"radio.interference_tolerance = 0.05", "grow with distance"});
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));  // not even a failed one: no run began
 }
 
 TEST(CosimBadInput, FailuresOfEveryUavAreRefused) {

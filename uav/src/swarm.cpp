@@ -27,6 +27,9 @@ void SwarmParams::validate() const {
     detail::fail_param("control.backhaul_margin_m", control.backhaul_margin_m,
                        "must be < uav.comm_range_m = " + std::to_string(fleet.comm_range_m));
   if (threads < 0 || threads > 256) detail::fail_param("run.threads", threads, "must be an integer in [0, 256]");
+  // The approximate interference sum needs a received power that does not grow with distance: refused
+  // here, when a scenario loads, not once its run has started (the table's constructor checks it).
+  if (radio.interference_tolerance > 0.0) (void)ReceivedPowerTable(radio, fleet.altitude_m);
   if (!find_controller(control.mode))
     throw std::invalid_argument("control.mode = \"" + control.mode + "\": not a known controller (known: " +
                                 known_controller_names() + ")");
