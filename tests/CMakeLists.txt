@@ -14,7 +14,8 @@ uavcosim_require(UAVCOSIM_BUILD_COSIM "UAVCOSIM_BUILD_COSIM is OFF (the co-simul
 file(GLOB_RECURSE uav_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/uav/*_test.cpp)
 add_executable(uav_tests ${uav_test_sources})
 target_link_libraries(uav_tests PRIVATE uav GTest::gtest_main uavcosim_warnings)
-target_include_directories(uav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/uav)
+# uav/src too: a few internal pieces (the qos controller's repulsion candidates) are tested on their own.
+target_include_directories(uav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/uav ${PROJECT_SOURCE_DIR}/uav/src)
 gtest_discover_tests(uav_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 if(UAVCOSIM_BUILD_COSIM)
