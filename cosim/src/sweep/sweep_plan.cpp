@@ -354,7 +354,7 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
       run.overrides.push_back("uav.initial_seed=" + std::to_string(run.initial_seed));
       // One thread per run, the loop's sequential order: the runs themselves fill the cores (outputs do
       // not depend on either key). Overlapping SUMO with the swarm in every run of N on N cores made
-      // the runs compete for the cores: 0.78 of N× one run's throughput, against 0.9 and more this way
+      // the runs compete for the cores: 0.78 of N× one run's throughput, against 0.88–0.92 this way
       // (docs/performance.md, Sweeps).
       if (!threads_set) run.overrides.push_back("run.threads=1");
       if (!overlap_set) run.overrides.push_back("run.overlap_sumo=false");
