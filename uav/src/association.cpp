@@ -1,5 +1,6 @@
 #include "uav/association.h"
 
+#include "nearest_candidates.h"
 #include "parallel.h"
 #include "uav/spatial_grid.h"
 
@@ -129,16 +130,26 @@ void associate(const Users& users, const SwarmState& state, const FleetParams& f
   any_grid.build(any_channel.x, any_channel.y, any_channel.index, cell_m);
   default_grid.build(default_channel.x, default_channel.y, default_channel.index, cell_m);
 
+  // Each bin of users gets once the short list of UAVs that can be nearest to it (nearest_candidates.h:
+  // the same UAV and squared distance as the grid's per-user query, at a fraction of its cost).
+  std::vector<std::uint8_t> is_premium(static_cast<std::size_t>(n)), is_regular(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    is_premium[static_cast<std::size_t>(k)] = users.classes[static_cast<std::size_t>(k)] == UserClass::premium;
+    is_regular[static_cast<std::size_t>(k)] = !is_premium[static_cast<std::size_t>(k)];
+  }
+  detail::NearestCandidates any_nearest, default_nearest;
+  any_nearest.build(users.positions_m, is_premium, any_grid);
+  default_nearest.build(users.positions_m, is_regular, default_grid);
+
   detail::for_each_chunk(n, threads, [&](int, int begin, int end) {
     for (int k = begin; k < end; ++k) {
-      const bool premium = users.classes[static_cast<std::size_t>(k)] == UserClass::premium;
-      const SpatialGrid& grid = premium ? any_grid : default_grid;
-      if (grid.size() == 0) continue;
+      const bool premium = is_premium[static_cast<std::size_t>(k)] != 0;
+      if ((premium ? any_grid : default_grid).size() == 0) continue;
       double best = inf;
-      const int slot = grid.nearest(users.positions_m(0, k), users.positions_m(1, k), [](int) { return true; }, best);
+      const int nearest = (premium ? any_nearest : default_nearest)
+                              .nearest(k, users.positions_m(0, k), users.positions_m(1, k), best);
       // No finite distance (a non-finite position): the first eligible UAV, at +inf, as a full scan gives.
-      const int uav = slot >= 0 ? grid.ids()[static_cast<std::size_t>(slot)]
-                                : (premium ? any_channel : default_channel).index.front();
+      const int uav = nearest >= 0 ? nearest : (premium ? any_channel : default_channel).index.front();
       out.nearest_uav[static_cast<std::size_t>(k)] = uav;
       out.nearest_sq_m2[static_cast<std::size_t>(k)] = best;
     }

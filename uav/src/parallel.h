@@ -31,13 +31,19 @@ void run_workers(int threads, Run& run) {
 }
 
 /// Calls fn(chunk, begin, end) for every chunk of [0, n), on up to `threads` threads (0: one per core).
+/// Chunks are handed out in increasing order as threads free up, not dealt round-robin: in a
+/// co-simulation SUMO's thread shares a core with one of the workers, and a worker it delays would
+/// otherwise hold back the whole stage with its fixed share. Which thread runs a chunk never changes
+/// what the chunk computes.
 template <class Fn>
 void for_each_chunk(int n, int threads, Fn&& fn) {
   const int chunks = chunk_count(n);
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, chunks);
-  auto run = [&](int worker) {
-    for (int c = worker; c < chunks; c += threads) fn(c, c * user_chunk, std::min(n, (c + 1) * user_chunk));
+  threads = std::max(1, std::min(threads, chunks));
+  std::atomic<int> next{0};
+  auto run = [&](int) {
+    for (int c = next.fetch_add(1); c < chunks; c = next.fetch_add(1))
+      fn(c, c * user_chunk, std::min(n, (c + 1) * user_chunk));
   };
   run_workers(threads, run);
 }
