@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <random>
 #include <set>
@@ -67,26 +69,49 @@ TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeAndN
   EXPECT_GT(checked, 10000);  // the crowd is dense enough that most lists are long
 }
 
-TEST(RepulsionCandidates, TheKernelGivesTheBitsOfThePerPairTerm) {
+TEST(RepulsionCandidates, TheTermsAreThePerPairTermsBitsInsideTheSetAndPlusZeroOutside) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> coordinate(-500.0, 500.0);
   const std::size_t count = 257;  // not a multiple of any vector width
-  std::vector<double> xs(count), ys(count), qx(count), qy(count), z2(count);
+  detail::CandidateList list;
   for (std::size_t c = 0; c < count; ++c) {
-    xs[c] = coordinate(rng);
-    ys[c] = coordinate(rng);
+    list.x_m.push_back(coordinate(rng));
+    list.y_m.push_back(coordinate(rng));
+    list.id.push_back(static_cast<int>(3 * c));
+    list.channel.push_back(static_cast<int>(c % 3));
+    list.id_d.push_back(list.id.back());
+    list.channel_d.push_back(list.channel.back());
   }
+  // Candidates exactly at range (‖z‖² = r² is in the set) and a hair beyond it.
   const Eigen::Vector2d user(12.5, -40.25);
-  const double eps = 1e-4;
-  detail::repulsion_kernel(xs.data(), ys.data(), count, user.x(), user.y(), eps, qx.data(), qy.data(), z2.data());
-  for (std::size_t c = 0; c < count; ++c) {
-    // The expression the per-user query evaluated (qos.cpp before the bins).
-    const Eigen::Vector2d z = user - Eigen::Vector2d(xs[c], ys[c]);
-    const double sq = z.squaredNorm();
-    const Eigen::Vector2d q = z / std::sqrt(1.0 + eps * sq);
-    EXPECT_EQ(z2[c], sq) << c;
-    EXPECT_EQ(qx[c], q.x()) << c;
-    EXPECT_EQ(qy[c], q.y()) << c;
+  const double range_sq = 300.0 * 300.0;
+  list.x_m[7] = user.x() + 300.0, list.y_m[7] = user.y();
+  list.x_m[8] = user.x() + std::nextafter(300.0, 400.0), list.y_m[8] = user.y();
+  const double eps = 1e-4, weight = 3.75;
+  const int serving = 3 * 10, attractor = 3 * 11;
+  for (const int pushed_channel : {-1, 1}) {
+    std::vector<double> tx(count), ty(count);
+    std::vector<double> in(count);
+    detail::repulsion_terms(list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel, range_sq, tx.data(),
+                            ty.data(), in.data());
+    int inside = 0;
+    for (std::size_t c = 0; c < count; ++c) {
+      // The expression the per-user query evaluated (qos.cpp before the bins), and its set.
+      const Eigen::Vector2d z = user - Eigen::Vector2d(list.x_m[c], list.y_m[c]);
+      const double sq = z.squaredNorm();
+      const Eigen::Vector2d term = weight * (z / std::sqrt(1.0 + eps * sq));
+      const bool want = list.id[c] != serving && list.id[c] != attractor &&
+                        (pushed_channel < 0 || list.channel[c] == pushed_channel) && sq <= range_sq;
+      EXPECT_EQ(in[c], want ? 1.0 : 0.0) << c;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(tx[c]), std::bit_cast<std::uint64_t>(want ? term.x() : 0.0)) << c;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(ty[c]), std::bit_cast<std::uint64_t>(want ? term.y() : 0.0)) << c;
+      inside += want;
+    }
+    EXPECT_EQ(in[7], 1.0);  // at range exactly, on channel 7 % 3 = 1
+    EXPECT_EQ(in[8], 0.0);
+    EXPECT_EQ(in[10], 0.0);  // serving
+    EXPECT_EQ(in[11], 0.0);  // attractor
+    EXPECT_GT(inside, 20);
   }
 }
 

@@ -6,6 +6,8 @@
 #include "uav/spatial_grid.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -178,7 +180,8 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     Partial& p = partials[static_cast<std::size_t>(chunk)];
     p.pull = Eigen::Matrix2Xd::Zero(2, m);
     p.count.assign(static_cast<std::size_t>(m), 0);
-    std::vector<double> qx(candidates.longest()), qy(candidates.longest()), z2(candidates.longest());
+    std::vector<double> tx(candidates.longest()), ty(candidates.longest());
+    std::vector<double> in_set(candidates.longest());
     for (int k = begin; k < end; ++k) {
       const auto u = static_cast<std::size_t>(k);
       const Eigen::Vector2d x = user_at_m.col(k);
@@ -212,19 +215,19 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
       const int pushed_channel = co_channel ? s.channels[static_cast<std::size_t>(serving)] : -1;
       const detail::CandidateList& list = candidates.for_user(k);
       const std::size_t count = list.id.size();
-      // sigma_gradient(z, eps) for every candidate, vectorised; then the exact per-pair tests.
-      detail::repulsion_kernel(list.x_m.data(), list.y_m.data(), count, x.x(), x.y(), eps, qx.data(), qy.data(), z2.data());
-      // Branch-free: a candidate outside the set subtracts +0.0, which leaves every double as it was
-      // (−0.0 included), and counts 0; one inside subtracts its term, as the per-pair query did.
+      // Every candidate's term, +0.0 outside the set, vectorised (repulsion_candidates.h); then the
+      // scatter: subtracting +0.0 leaves every double as it was (−0.0 included) and counts 0, and a term
+      // in the set is subtracted as the per-pair query did.
+      detail::repulsion_terms(list, x.x(), x.y(), eps, weight, serving, attractor, pushed_channel, range_sq, tx.data(),
+                              ty.data(), in_set.data());
       double* const pull = p.pull.data();
       int* const pushed = p.count.data();
+      const int* const ids = list.id.data();
       for (std::size_t c = 0; c < count; ++c) {
-        const int i = list.id[c];
-        const bool in_set = i != serving && i != attractor && (!co_channel || list.channel[c] == pushed_channel) &&
-                            !(z2[c] > range_sq);
-        pull[2 * i] -= in_set ? weight * qx[c] : 0.0;
-        pull[2 * i + 1] -= in_set ? weight * qy[c] : 0.0;
-        pushed[i] += in_set ? 1 : 0;
+        const int i = ids[c];
+        pull[2 * i] -= tx[c];
+        pull[2 * i + 1] -= ty[c];
+        pushed[i] += static_cast<int>(in_set[c]);
       }
     }
   });

@@ -68,6 +68,8 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
         list.y_m.push_back(state.positions_m(1, i));
         list.id.push_back(i);
         list.channel.push_back(state.channels[static_cast<std::size_t>(i)]);
+        list.id_d.push_back(i);
+        list.channel_d.push_back(list.channel.back());
       }
       longest_ = std::max(longest_, found.size());
     }

@@ -24,6 +24,7 @@ namespace uav::detail {
 struct CandidateList {
   std::vector<double> x_m, y_m;
   std::vector<int> id, channel;
+  std::vector<double> id_d, channel_d;  // the same as doubles (repulsion_terms)
 };
 
 class RepulsionCandidates {
@@ -50,10 +51,13 @@ class RepulsionCandidates {
   std::size_t longest_ = 0;
 };
 
-/// For each candidate c < count: z = (x − xs[c], y − ys[c]), z2[c] = ‖z‖² and (qx, qy)[c] = z / sqrt(1 + ε‖z‖²)
-/// (the terms of sigma_gradient, in its operations and order). A branch-free loop that GCC vectorises
-/// (repulsion_kernel.cpp is compiled with -fno-math-errno, which changes no result).
-void repulsion_kernel(const double* xs, const double* ys, std::size_t count, double x, double y, double epsilon_per_m2,
-                      double* qx, double* qy, double* z2);
+/// For each candidate c of `list`, the repulsion term of the user at (x, y) [m] on it, as qos.cpp's
+/// per-pair term computes it: z = (x − list.x_m[c], y − list.y_m[c]), (tx, ty)[c] = weight · z / sqrt(1 +
+/// ε‖z‖²) (sigma_gradient's operations and order, then the weight), when the candidate is in the user's
+/// set (its id is neither `serving` nor `attractor`, its channel is `pushed_channel` unless that is -1,
+/// and ‖z‖² ≤ `range_sq_m2`; in_set[c] = 1.0), else +0.0 (in_set[c] = 0.0). One branch-free loop that GCC
+/// vectorises (repulsion_kernel.cpp is compiled with -fno-math-errno, which changes no result).
+void repulsion_terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
+                     int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set);
 
 }  // namespace uav::detail

@@ -9,18 +9,48 @@
 
 namespace uav::detail {
 
-void repulsion_kernel(const double* xs, const double* ys, std::size_t count, double x, double y, double epsilon_per_m2,
-                      double* __restrict qx, double* __restrict qy, double* __restrict z2) {
+namespace {
+
+// One loop per channel rule, so that the rule is no branch inside it.
+template <bool any_channel>
+void terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, double serving,
+           double attractor, double pushed_channel, double range_sq_m2, double* __restrict tx, double* __restrict ty,
+           double* __restrict in_set) {
+  const double* const xs = list.x_m.data();
+  const double* const ys = list.y_m.data();
+  const double* const ids = list.id_d.data();
+  const double* const channels = list.channel_d.data();
+  const std::size_t count = list.id.size();
   for (std::size_t c = 0; c < count; ++c) {
-    // The operations of qos.cpp's per-pair term: z = x − p, ‖z‖² = zx² + zy², z / sqrt(1 + ε‖z‖²).
+    // The operations of qos.cpp's per-pair term: z = x − p, ‖z‖² = zx² + zy², weight · z / sqrt(1 + ε‖z‖²),
+    // computed for every candidate and then selected (GCC does not if-convert a division it might skip).
     const double zx = x - xs[c];
     const double zy = y - ys[c];
     const double sq = zx * zx + zy * zy;
     const double s = std::sqrt(1.0 + epsilon_per_m2 * sq);
-    qx[c] = zx / s;
-    qy[c] = zy / s;
-    z2[c] = sq;
+    const double term_x = weight * (zx / s);
+    const double term_y = weight * (zy / s);
+    // The set's tests as a chain of selects on doubles, each a comparison in the terms' lanes (the
+    // vectoriser takes these, not a `&` of bools).
+    double in = sq > range_sq_m2 ? 0.0 : 1.0;
+    in = ids[c] == serving ? 0.0 : in;
+    in = ids[c] == attractor ? 0.0 : in;
+    if constexpr (!any_channel) in = channels[c] == pushed_channel ? in : 0.0;
+    tx[c] = in != 0.0 ? term_x : 0.0;
+    ty[c] = in != 0.0 ? term_y : 0.0;
+    in_set[c] = in;
   }
+}
+
+}  // namespace
+
+void repulsion_terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
+                     int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set) {
+  // Ids and channels as doubles (exact below 2^53): SSE2 has no 64-bit integer comparison.
+  if (pushed_channel < 0)
+    terms<true>(list, x, y, epsilon_per_m2, weight, serving, attractor, -1.0, range_sq_m2, tx, ty, in_set);
+  else
+    terms<false>(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
 }
 
 }  // namespace uav::detail
