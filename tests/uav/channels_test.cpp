@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 namespace uav {
 namespace {
 
@@ -304,6 +308,59 @@ TEST(ChannelSwitcher, PerUserHistoryFollowsTheUserIdentityNotItsIndex) {
   f.qos.satisfied = {1};
   f.step(switcher, 8.0);
   EXPECT_FALSE(switcher.mean_rate_mbps(70).has_value());
+}
+
+TEST(ChannelSwitcher, PerUserMeanStaysTheWindowsMeanAsItsHistoryGrowsAndWrapsAndAReturningUserStartsAfresh) {
+  Fixture f;
+  f.qos.satisfied = {1, 1};
+  f.users.ids = {70, 71};
+  ChannelSwitcher switcher(3, ChannelSwitchParams{});  // τ = 5 s
+  std::vector<std::pair<double, double>> samples;     // what user 70 was seen at
+  const auto expect_window_mean = [&](double now_s, double since_s) {
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& [t, rate] : samples)
+      if (t >= now_s - 5.0 - 1e-9 && t < now_s) sum += rate, ++count;
+    if (now_s - since_s + 1e-9 < 5.0) {
+      EXPECT_FALSE(switcher.mean_rate_mbps(70).has_value()) << "t = " << now_s;
+    } else {
+      ASSERT_TRUE(switcher.mean_rate_mbps(70).has_value()) << "t = " << now_s;
+      EXPECT_NEAR(*switcher.mean_rate_mbps(70), sum / count, 1e-9) << "t = " << now_s;
+    }
+  };
+  // Steps of 0.5 s (10 samples in the window, which then slides), then of 0.05 s (100): the history
+  // grows while its oldest sample is no longer the first it held.
+  std::vector<double> times;
+  for (int step = 0; step <= 16; ++step) times.push_back(0.5 * step);
+  for (int step = 1; step <= 100; ++step) times.push_back(8.0 + 0.05 * step);
+  for (const double now_s : times) {
+    f.qos.rate_mbps[0] = 30.0 + 20.0 * std::sin(0.7 * now_s);
+    f.step(switcher, now_s);
+    expect_window_mean(now_s, 0.0);
+    samples.emplace_back(now_s, f.qos.rate_mbps[0]);
+  }
+  // User 70 leaves, and comes back two steps later: a new history, its old samples forgotten.
+  Users both = f.users;
+  f.users = make_users({{0, 0, R, 10}});
+  f.users.ids = {71};
+  f.association.serving_uav = {1};
+  f.qos.rate_mbps = {20.0};
+  f.qos.satisfied = {1};
+  f.step(switcher, 13.1);
+  f.step(switcher, 13.2);
+  EXPECT_FALSE(switcher.mean_rate_mbps(70).has_value());
+  f.users = both;
+  f.association.serving_uav = {0, 1};
+  f.qos.rate_mbps = {50.0, 20.0};
+  f.qos.satisfied = {1, 1};
+  samples.clear();
+  for (int step = 133; step <= 200; ++step) {
+    const double now_s = 0.1 * step;
+    f.qos.rate_mbps[0] = 5.0 + 0.1 * step;
+    f.step(switcher, now_s);
+    expect_window_mean(now_s, 13.3);
+    samples.emplace_back(now_s, f.qos.rate_mbps[0]);
+  }
 }
 
 TEST(ChannelSwitchParams, RefusesANegativeReachHorizonNamingIt) {

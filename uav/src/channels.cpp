@@ -2,6 +2,8 @@
 
 #include "check.h"
 
+#include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -44,30 +46,73 @@ ChannelSwitcher::ChannelSwitcher(int uav_count, ChannelSwitchParams params)
 }
 
 std::optional<double> ChannelSwitcher::mean_rate_mbps(std::uint64_t id) const {
-  const auto it = histories_.find(id);
-  if (it == histories_.end() || !it->second.has_mean) return std::nullopt;
-  return it->second.mean_mbps;
+  const auto it = slot_of_id_.find(id);
+  if (it == slot_of_id_.end()) return std::nullopt;
+  const RateHistory& h = histories_[static_cast<std::size_t>(it->second)];
+  if (!h.has_mean) return std::nullopt;
+  return h.mean_mbps;
+}
+
+void ChannelSwitcher::RateHistory::pop_front() {
+  assert(count > 0);
+  head = head + 1 == ring.size() ? 0 : head + 1;
+  --count;
+}
+
+void ChannelSwitcher::RateHistory::push_back(double time_s, double rate_mbps) {
+  if (count == ring.size()) {  // full: twice the room, oldest first
+    std::vector<std::pair<double, double>> grown(std::max<std::size_t>(8, 2 * ring.size()));
+    for (std::size_t a = 0; a < count; ++a) grown[a] = ring[(head + a) % ring.size()];
+    ring = std::move(grown);
+    head = 0;
+  }
+  std::size_t back = head + count;
+  if (back >= ring.size()) back -= ring.size();
+  ring[back] = {time_s, rate_mbps};
+  ++count;
 }
 
 void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, const Association& association,
                                             const UserQos& qos) {
   ++updates_;
   const double tau_s = params_.switch_interval_s;
-  for (int k = 0; k < users.size(); ++k) {
+  const int n = users.size();
+  std::vector<std::uint64_t> ids(static_cast<std::size_t>(n));
+  std::vector<int> slots(static_cast<std::size_t>(n), -1);
+  std::size_t seen = 0;  // distinct histories seen at this update
+  for (int k = 0; k < n; ++k) {
     const auto u = static_cast<std::size_t>(k);
-    if (users.classes[u] != UserClass::premium) continue;
     const std::uint64_t id = users.ids.empty() ? static_cast<std::uint64_t>(k) : users.ids[u];
-    auto [it, joined] = histories_.try_emplace(id);
-    RateHistory& h = it->second;
-    if (joined) h.first_seen_s = now_s;
-    // The window [t − τ, t); 1e-9 s slack: the clock accumulates dt in floating point.
-    while (!h.samples.empty() && h.samples.front().first < now_s - tau_s - 1e-9) {
-      h.sum_mbps -= h.samples.front().second;
-      h.time_sum_s -= h.samples.front().first;
-      h.samples.pop_front();
+    ids[u] = id;
+    if (users.classes[u] != UserClass::premium) continue;
+    int slot = u < last_ids_.size() && last_ids_[u] == id ? last_slots_[u] : -1;
+    if (slot < 0) {
+      auto [it, joined] = slot_of_id_.try_emplace(id, -1);
+      if (joined) {
+        if (free_slots_.empty()) {
+          it->second = static_cast<int>(histories_.size());
+          histories_.emplace_back();
+        } else {
+          it->second = free_slots_.back();
+          free_slots_.pop_back();
+          std::vector<std::pair<double, double>> ring = std::move(histories_[static_cast<std::size_t>(it->second)].ring);
+          histories_[static_cast<std::size_t>(it->second)] = RateHistory{};
+          histories_[static_cast<std::size_t>(it->second)].ring = std::move(ring);  // its room, reused
+        }
+        histories_[static_cast<std::size_t>(it->second)].first_seen_s = now_s;
+      }
+      slot = it->second;
     }
-    h.has_mean = !h.samples.empty() && now_s - h.first_seen_s + 1e-9 >= tau_s;
-    h.mean_mbps = h.has_mean ? h.sum_mbps / static_cast<double>(h.samples.size()) : 0.0;
+    slots[u] = slot;
+    RateHistory& h = histories_[static_cast<std::size_t>(slot)];
+    // The window [t − τ, t); 1e-9 s slack: the clock accumulates dt in floating point.
+    while (h.count > 0 && h.front().first < now_s - tau_s - 1e-9) {
+      h.sum_mbps -= h.front().second;
+      h.time_sum_s -= h.front().first;
+      h.pop_front();
+    }
+    h.has_mean = h.count > 0 && now_s - h.first_seen_s + 1e-9 >= tau_s;
+    h.mean_mbps = h.has_mean ? h.sum_mbps / static_cast<double>(h.count) : 0.0;
     const double rate_mbps = qos.rate_mbps[u];
     const int uav = association.serving_uav[u];
     if (h.has_mean && uav >= 0 && !qos.satisfied[u]) {
@@ -75,19 +120,28 @@ void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, co
       bool stalled = rate_mbps <= h.mean_mbps * (1.0 + 1e-12) + 1e-12;
       if (!stalled && params_.reach_horizon_s > 0.0) {
         // The reach test: s_m = (C_m − μ_m)/(t − t̄_m) > 0 here, t̄_m < t since every sample is older.
-        const double mean_time_s = h.time_sum_s / static_cast<double>(h.samples.size());
+        const double mean_time_s = h.time_sum_s / static_cast<double>(h.count);
         const double slope_mbps_per_s = (rate_mbps - h.mean_mbps) / (now_s - mean_time_s);
         stalled = rate_mbps + params_.reach_horizon_s * slope_mbps_per_s < users.target_rate_mbps[u];
       }
       if (stalled) premium_below_[static_cast<std::size_t>(uav)] = 1;
     }
-    h.samples.emplace_back(now_s, rate_mbps);
+    h.push_back(now_s, rate_mbps);
     h.sum_mbps += rate_mbps;
     h.time_sum_s += now_s;
+    if (h.seen_update != updates_) ++seen;
     h.seen_update = updates_;
   }
   // Users that left are forgotten: one that comes back starts a new history.
-  std::erase_if(histories_, [this](const auto& entry) { return entry.second.seen_update != updates_; });
+  if (seen != slot_of_id_.size()) {
+    std::erase_if(slot_of_id_, [this](const auto& entry) {
+      if (histories_[static_cast<std::size_t>(entry.second)].seen_update == updates_) return false;
+      free_slots_.push_back(entry.second);
+      return true;
+    });
+  }
+  last_ids_ = std::move(ids);
+  last_slots_ = std::move(slots);
 }
 
 bool ChannelSwitcher::regular_users_covered_without(int uav, const Users& users, const Association& association,

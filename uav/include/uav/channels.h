@@ -38,9 +38,9 @@
 #include "uav/types.h"
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <unordered_map>
 #include <vector>
 
@@ -100,15 +100,22 @@ class ChannelSwitcher {
   [[nodiscard]] std::optional<double> mean_rate_mbps(std::uint64_t id) const;
 
  private:
-  // A premium user's rates of the last τ seconds (per_user clock).
+  // A premium user's rates of the last τ seconds (per_user clock), in a ring that grows as needed.
+  // Why not a deque: at 30,000 premium users the histories are tens of MB, out of cache once SUMO's step
+  // has run on the other core; a ring touches one line at each end and a header, a deque several more.
   struct RateHistory {
-    std::deque<std::pair<double, double>> samples;  // (time [s], rate [Mbps]), oldest first
+    std::vector<std::pair<double, double>> ring;  // (time [s], rate [Mbps]); samples [head, head + count)
+    std::size_t head = 0;
+    std::size_t count = 0;
     double sum_mbps = 0.0;
     double time_sum_s = 0.0;  // sum of the samples' times, for t̄_m
     double first_seen_s = 0.0;
     double mean_mbps = 0.0;   // μ_m over [t − τ, t) at the last decide()
     bool has_mean = false;    // seen for τ
     long seen_update = 0;
+    [[nodiscard]] const std::pair<double, double>& front() const { return ring[head]; }
+    void pop_front();
+    void push_back(double time_s, double rate_mbps);
   };
   // Marks the UAVs that serve a premium user below target whose rate has not improved, or (reach
   // horizon H > 0) will not reach its target within H at its present rate of improvement (per_user).
@@ -121,7 +128,13 @@ class ChannelSwitcher {
                                                           const FleetParams& fleet);
 
   ChannelSwitchParams params_;
-  std::unordered_map<std::uint64_t, RateHistory> histories_;
+  // The histories in slots, found by user id; a user at the same index with the same id as at the last
+  // update keeps its slot without a look-up (the co-simulation's dense indices are stable).
+  std::vector<RateHistory> histories_;
+  std::vector<int> free_slots_;
+  std::unordered_map<std::uint64_t, int> slot_of_id_;
+  std::vector<std::uint64_t> last_ids_;  // per user index at the last update (per_user)
+  std::vector<int> last_slots_;          // their slots; -1: not premium
   long updates_ = 0;
   std::vector<double> reference_rate_mbps_;  // premium mean rate at the last improvement (per_uav)
   std::vector<double> reference_time_s_;     // when the clock last restarted; NaN = not started
