@@ -27,9 +27,12 @@ if(UAVCOSIM_BUILD_COSIM)
     add_executable(cosim_tests ${cosim_test_sources})
     # zlib: the plot tests decode the PNG figures to check that they are not blank.
     find_package(ZLIB REQUIRED)
+    find_package(fmt REQUIRED)  # the formatting tests compare with fmt itself
     # The self-registering controllers (python, UAVCOSIM_CONTROLLERS), as OBJECT libraries, as in uavcosim.
     get_property(controller_libraries GLOBAL PROPERTY UAVCOSIM_CONTROLLER_LIBRARIES)
-    target_link_libraries(cosim_tests PRIVATE cosim ${controller_libraries} GTest::gtest_main uavcosim_warnings ZLIB::ZLIB)
+    target_link_libraries(cosim_tests PRIVATE cosim ${controller_libraries} GTest::gtest_main uavcosim_warnings ZLIB::ZLIB fmt::fmt)
+    # cosim/src too: a few internal pieces (the recorder's number formatting) are tested on their own.
+    target_include_directories(cosim_tests PRIVATE ${PROJECT_SOURCE_DIR}/cosim/src)
     target_compile_definitions(cosim_tests PRIVATE
       UAVCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       UAVCOSIM_BINARY="$<TARGET_FILE:uavcosim>")
@@ -40,7 +43,7 @@ if(UAVCOSIM_BUILD_COSIM)
     # Leak detection is off for these: SUMO itself leaks 1-3 KB of xerces/ICU memory at every load
     # (seen under ASan, none of it ours); address and UB errors still fail the tests.
     # One discovery per label group (a gtest filter of suite names each).
-    set(unit_suites "CrowdDocuments.*:SumoSchema.*:TomlGuard.*:WalkPath.*:ChainLanes.*:VelocityPredictor.*")
+    set(unit_suites "CrowdDocuments.*:SumoSchema.*:TomlGuard.*:WalkPath.*:ChainLanes.*:VelocityPredictor.*:FixedDecimal.*")
     set(gui_suites "GuiRun.*")
     set(sweep_suites "Sweep*.*:Collect.*")
     gtest_discover_tests(cosim_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${unit_suites}"

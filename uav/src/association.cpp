@@ -51,7 +51,12 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   std::sort(keys.begin(), keys.end());
   std::vector<int> left_out(keys.size());
   for (std::size_t a = 0; a < keys.size(); ++a) left_out[a] = keys[a].user;
-  // The alive UAVs with room, in a spatial grid; a UAV leaves the grid when it fills.
+  if (left_out.empty()) return;
+  // The alive UAVs with room, in a spatial grid, and, once per bin of left-out users (squares of r/4),
+  // the list of those within range of the bin's square, nearest to its centre first. A user scans its
+  // bin's list, skipping the UAVs that filled since, and stops once every later UAV is provably farther
+  // than the best found: the UAV a scan of every UAV with room gives (least squared distance within
+  // range, ties to the lower index), at a fraction of a grid walk's cost per user.
   std::vector<int> index;
   std::vector<double> xs, ys;
   for (int i = 0; i < state.size(); ++i) {
@@ -62,28 +67,91 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     ys.push_back(state.positions_m(1, i));
   }
   if (index.empty()) return;
+  const double range_m = std::sqrt(std::max(range_sq_m2, 0.0));
   SpatialGrid grid;
-  grid.build(xs, ys, index, std::sqrt(std::max(range_sq_m2, 1.0)));
+  grid.build(xs, ys, index, std::max(range_m, 1.0));
+  struct Candidate {
+    double center_m;  // distance to the bin's centre
+    double x_m, y_m;
+    int uav;
+    bool default_channel;
+  };
+  struct Bin {
+    double center_x_m, center_y_m, half_diagonal_m;
+    std::vector<Candidate> list;
+  };
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (int k : left_out) {
+    x0 = std::min(x0, users.positions_m(0, k));
+    x1 = std::max(x1, users.positions_m(0, k));
+    y0 = std::min(y0, users.positions_m(1, k));
+    y1 = std::max(y1, users.positions_m(1, k));
+  }
+  // Left-out users are within range of a UAV, so finite; their bins grow while too many.
+  double side = std::max(range_m / 4.0, 1.0);
+  const auto bins_along = [](double extent, double s) { return std::floor(extent / s) + 1.0; };
+  const double max_bins = 4.0 * static_cast<double>(left_out.size()) + 64.0;
+  while (bins_along(x1 - x0, side) * bins_along(y1 - y0, side) > max_bins) side *= 2.0;
+  const int nx = static_cast<int>(bins_along(x1 - x0, side));
+  const int ny = static_cast<int>(bins_along(y1 - y0, side));
+  std::vector<int> bin_of_cell(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -1);
+  std::vector<Bin> bins;
+  const auto bin_of = [&](double x, double y) -> const Bin& {
+    const auto bx = static_cast<int>(std::clamp(std::floor((x - x0) / side), 0.0, nx - 1.0));
+    const auto by = static_cast<int>(std::clamp(std::floor((y - y0) / side), 0.0, ny - 1.0));
+    int& b = bin_of_cell[static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(bx)];
+    if (b >= 0) return bins[static_cast<std::size_t>(b)];
+    b = static_cast<int>(bins.size());
+    Bin& bin = bins.emplace_back();
+    // The square, widened by a hair against the rounding of the bin's index.
+    const double lo_x = x0 + bx * side, lo_y = y0 + by * side;
+    const double pad_m = 1e-9 * (side + std::abs(lo_x) + std::abs(lo_y)) + 1e-9;
+    bin.center_x_m = lo_x + 0.5 * side;
+    bin.center_y_m = lo_y + 0.5 * side;
+    bin.half_diagonal_m = (0.5 * side + pad_m) * std::sqrt(2.0);
+    const double reach_m = range_m * (1.0 + 1e-9) + 1e-9 + bin.half_diagonal_m;
+    grid.for_each_near(bin.center_x_m, bin.center_y_m, reach_m, [&](int slot) {
+      const double px = grid.xs()[static_cast<std::size_t>(slot)], py = grid.ys()[static_cast<std::size_t>(slot)];
+      const double center_m = std::hypot(px - bin.center_x_m, py - bin.center_y_m);
+      if (!(center_m <= reach_m)) return;
+      const int uav = grid.ids()[static_cast<std::size_t>(slot)];
+      bin.list.push_back({center_m, px, py, uav, state.channels[static_cast<std::size_t>(uav)] == 0});
+    });
+    std::sort(bin.list.begin(), bin.list.end(), [](const Candidate& a, const Candidate& c) {
+      return a.center_m != c.center_m ? a.center_m < c.center_m : a.uav < c.uav;
+    });
+    return bin;
+  };
   auto rooms = static_cast<int>(index.size());
   for (int k : left_out) {
     if (rooms == 0) break;
     const auto u = static_cast<std::size_t>(k);
     const bool premium = users.classes[u] == UserClass::premium;
-    // The nearest UAV with room and of an eligible channel within range (≤ the range; equal distances
-    // go to the lower UAV index), as a scan of every such UAV in index order gives.
-    double best = 0.0;
-    const int slot = grid.nearest(
-        users.positions_m(0, k), users.positions_m(1, k),
-        [&](int s) { return premium || state.channels[static_cast<std::size_t>(grid.ids()[static_cast<std::size_t>(s)])] == 0; },
-        best, range_sq_m2);
-    if (slot < 0) continue;
-    const int uav = grid.ids()[static_cast<std::size_t>(slot)];
-    out.serving_uav[u] = uav;
-    --out.unserved_over_capacity;
-    if (++out.served[static_cast<std::size_t>(uav)] >= capacity) {
-      grid.remove(slot);  // full: no later user's candidate
-      --rooms;
+    const double x = users.positions_m(0, k), y = users.positions_m(1, k);
+    const Bin& bin = bin_of(x, y);
+    // A UAV at distance c from the centre is at least c − half diagonal from every user of the bin; the
+    // margin stands far above the rounding of these distances.
+    const double margin_m = 1e-9 * (bin.half_diagonal_m + std::abs(bin.center_x_m) + std::abs(bin.center_y_m)) + 1e-9;
+    double best_sq = std::numeric_limits<double>::infinity();
+    int best = -1;
+    for (const Candidate& c : bin.list) {
+      const double lower_m = c.center_m - bin.half_diagonal_m - margin_m * (1.0 + c.center_m);
+      if (lower_m > 0.0 && lower_m * lower_m > best_sq) break;
+      if (out.served[static_cast<std::size_t>(c.uav)] >= capacity || !(premium || c.default_channel)) continue;
+      // The expression of SpatialGrid::nearest, whose answer this is.
+      const double dx = c.x_m - x;
+      const double dy = c.y_m - y;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 > range_sq_m2) continue;
+      if (d2 < best_sq || (d2 == best_sq && c.uav < best)) {
+        best_sq = d2;
+        best = c.uav;
+      }
     }
+    if (best < 0) continue;
+    out.serving_uav[u] = best;
+    --out.unserved_over_capacity;
+    if (++out.served[static_cast<std::size_t>(best)] >= capacity) --rooms;
   }
 }
 

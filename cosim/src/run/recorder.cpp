@@ -1,5 +1,8 @@
 #include "cosim/recorder.h"
 
+#include "run/fixed_decimal.h"
+
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cerrno>
@@ -61,20 +64,41 @@ void RunRecorder::flush(File& file, bool force) {
 void RunRecorder::write_step(double time_s, const uav::QosMetrics& qos, const SwarmFigures& figures,
                              const uav::SwarmState& state, double altitude_m, const uav::Association& association) {
   auto out = std::back_inserter(timeseries_.buffer);
-  fmt::format_to(out, "{:.3f},{},{},{:.6f},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{},", time_s, qos.premium.users,
+  fmt::format_to(out, FMT_COMPILE("{:.3f},{},{},{:.6f},{:.6f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},{:.6f},{},"), time_s, qos.premium.users,
                  qos.regular.users, qos.premium.served_frac, qos.regular.served_frac, qos.premium.mean_rate_mbps,
                  qos.regular.mean_rate_mbps, qos.premium.satisfied_frac, qos.regular.satisfied_frac,
                  qos.premium.fulfilment, qos.regular.fulfilment, figures.uavs_alive);
-  if (std::isfinite(figures.min_uav_separation_m)) fmt::format_to(out, "{:.3f}", figures.min_uav_separation_m);
-  fmt::format_to(out, ",{}\n", figures.backhaul_connected ? 1 : 0);
+  if (std::isfinite(figures.min_uav_separation_m)) fmt::format_to(out, FMT_COMPILE("{:.3f}"), figures.min_uav_separation_m);
+  fmt::format_to(out, FMT_COMPILE(",{}\n"), figures.backhaul_connected ? 1 : 0);
   flush(timeseries_, false);
 
-  auto u = std::back_inserter(uavs_.buffer);
+  // "{:.3f},{},{:.3f},{:.3f},{:.1f},{:.4f},{:.4f},{},{},{}" a UAV (fixed_decimal.h: fmt's bytes).
+  std::string& u = uavs_.buffer;
+  std::string time_text, altitude_text;
+  detail::append_fixed(time_text, time_s, 3);
+  detail::append_fixed(altitude_text, altitude_m, 1);
   for (int i = 0; i < state.size(); ++i) {
     const auto k = static_cast<std::size_t>(i);
-    fmt::format_to(u, "{:.3f},{},{:.3f},{:.3f},{:.1f},{:.4f},{:.4f},{},{},{}\n", time_s, i, state.positions_m(0, i),
-                   state.positions_m(1, i), altitude_m, state.velocities_mps(0, i), state.velocities_mps(1, i),
-                   state.channels[k], static_cast<int>(state.alive[k]), association.served[k]);
+    u += time_text;
+    u.push_back(',');
+    detail::append_int(u, i);
+    u.push_back(',');
+    detail::append_fixed(u, state.positions_m(0, i), 3);
+    u.push_back(',');
+    detail::append_fixed(u, state.positions_m(1, i), 3);
+    u.push_back(',');
+    u += altitude_text;
+    u.push_back(',');
+    detail::append_fixed(u, state.velocities_mps(0, i), 4);
+    u.push_back(',');
+    detail::append_fixed(u, state.velocities_mps(1, i), 4);
+    u.push_back(',');
+    detail::append_int(u, state.channels[k]);
+    u.push_back(',');
+    detail::append_int(u, static_cast<int>(state.alive[k]));
+    u.push_back(',');
+    detail::append_int(u, association.served[k]);
+    u.push_back('\n');
   }
   flush(uavs_, false);
 }
@@ -82,18 +106,39 @@ void RunRecorder::write_step(double time_s, const uav::QosMetrics& qos, const Sw
 void RunRecorder::write_users(double time_s, const uav::Users& users, const std::vector<std::string>& ids,
                               const uav::SwarmState& state, const uav::Association& association,
                               const uav::UserQos& qos) {
-  auto out = std::back_inserter(users_.buffer);
+  // A row: "{:.3f},{},{},{:.3f},{:.3f}," then "{},{},{:.3f},{:.4f},{:.4f}" (served) or ",,,{:.4f},{:.4f}",
+  // with the numbers appended by fixed_decimal.h (fmt's bytes, faster: a row per walker adds up).
+  std::string& out = users_.buffer;
+  std::string time_text;
+  detail::append_fixed(time_text, time_s, 3);
+  time_text.push_back(',');
   for (int k = 0; k < users.size(); ++k) {
     const auto u = static_cast<std::size_t>(k);
-    fmt::format_to(out, "{:.3f},{},{},{:.3f},{:.3f},", time_s, ids[u], uav::to_string(users.classes[u]),
-                   users.positions_m(0, k), users.positions_m(1, k));
+    out += time_text;
+    out += ids[u];
+    out.push_back(',');
+    out += uav::to_string(users.classes[u]);
+    out.push_back(',');
+    detail::append_fixed(out, users.positions_m(0, k), 3);
+    out.push_back(',');
+    detail::append_fixed(out, users.positions_m(1, k), 3);
+    out.push_back(',');
     const int serving = association.serving_uav[u];
     if (serving >= 0) {
-      fmt::format_to(out, "{},{},{:.3f},{:.4f},{:.4f}\n", serving, state.channels[static_cast<std::size_t>(serving)],
-                     qos.sinr_db[u], qos.rate_mbps[u], users.target_rate_mbps[u]);
+      detail::append_int(out, serving);
+      out.push_back(',');
+      detail::append_int(out, state.channels[static_cast<std::size_t>(serving)]);
+      out.push_back(',');
+      detail::append_fixed(out, qos.sinr_db[u], 3);
+      out.push_back(',');
+      detail::append_fixed(out, qos.rate_mbps[u], 4);
     } else {
-      fmt::format_to(out, ",,,{:.4f},{:.4f}\n", 0.0, users.target_rate_mbps[u]);
+      out += ",,,";
+      detail::append_fixed(out, 0.0, 4);
     }
+    out.push_back(',');
+    detail::append_fixed(out, users.target_rate_mbps[u], 4);
+    out.push_back('\n');
   }
   flush(users_, false);
 }
