@@ -265,6 +265,32 @@ TEST(ChannelSwitcher, CoverageGuardLetsTheUavSwitchWhenAnotherChannelZeroUavCove
   EXPECT_EQ(f.step(switcher, 5.0).size(), 1u);
 }
 
+// No channel is free: a stalled UAV the guard holds is not a blocked attempt; one it lets go is, once
+// per τ (per-user clock).
+TEST(ChannelSwitcher, CoverageGuardWithNoFreeChannelCountsOnlyTheAttemptsItDoesNotHold) {
+  for (const bool covered : {false, true}) {
+    Fixture f;
+    f.users = make_users({{0, 0, P, 100}, {0, 0, R, 10}, {400, 0, R, 10}, {150, 0, R, 10}});
+    f.state = make_state({{0, 0}, {400, 0}, {150, 0}});
+    f.association.serving_uav = {0, 0, 1, 2};  // nobody idles
+    f.qos.rate_mbps = {50.0, 20.0, 20.0, 20.0};
+    f.qos.sinr_db = {0.0, 0.0, 0.0, 0.0};
+    f.qos.satisfied = {0, 1, 1, 1};
+    // Channel 1, the only private one, is taken by UAV 2; covered: UAV 1 is near enough to cover UAV 0's
+    // regular user instead (on channel 0, 100 m away), else UAV 0's regular user would be stranded.
+    f.state.channels[2] = 1;
+    if (covered) f.state.positions_m.col(1) = Eigen::Vector2d(100.0, 0.0);
+    ChannelSwitchParams params;
+    params.keep_regular_coverage = true;
+    ChannelSwitcher switcher(3, params);
+    std::size_t switches = 0;
+    for (double t = 0.0; t <= 12.0 + 1e-9; t += 0.1) switches += f.step(switcher, t, 2).size();
+    EXPECT_EQ(switches, 0u);
+    // Stalled from t = 5 s on: counted at 5 and 10 s when let go, never when held.
+    EXPECT_EQ(switcher.blocked(), covered ? 2 : 0) << "covered " << covered;
+  }
+}
+
 // Two UAVs decide at the same step: the first to switch takes the cover the second would have relied on.
 TEST(ChannelSwitcher, CoverageGuardCountsTheSwitchesDecidedEarlierInTheSameStep) {
   Fixture f;

@@ -79,6 +79,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   struct Bin {
     double center_x_m, center_y_m, half_diagonal_m;
     std::vector<Candidate> list;
+    std::size_t first = 0;  // list[0, first) are full: the UAVs nearest a bin fill first, and stay full
   };
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (int k : left_out) {
@@ -96,7 +97,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   const int ny = static_cast<int>(bins_along(y1 - y0, side));
   std::vector<int> bin_of_cell(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -1);
   std::vector<Bin> bins;
-  const auto bin_of = [&](double x, double y) -> const Bin& {
+  const auto bin_of = [&](double x, double y) -> Bin& {
     const auto bx = static_cast<int>(std::clamp(std::floor((x - x0) / side), 0.0, nx - 1.0));
     const auto by = static_cast<int>(std::clamp(std::floor((y - y0) / side), 0.0, ny - 1.0));
     int& b = bin_of_cell[static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(bx)];
@@ -128,13 +129,16 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     const auto u = static_cast<std::size_t>(k);
     const bool premium = users.classes[u] == UserClass::premium;
     const double x = users.positions_m(0, k), y = users.positions_m(1, k);
-    const Bin& bin = bin_of(x, y);
+    Bin& bin = bin_of(x, y);
+    while (bin.first < bin.list.size() && out.served[static_cast<std::size_t>(bin.list[bin.first].uav)] >= capacity)
+      ++bin.first;
     // A UAV at distance c from the centre is at least c − half diagonal from every user of the bin; the
     // margin stands far above the rounding of these distances.
     const double margin_m = 1e-9 * (bin.half_diagonal_m + std::abs(bin.center_x_m) + std::abs(bin.center_y_m)) + 1e-9;
     double best_sq = std::numeric_limits<double>::infinity();
     int best = -1;
-    for (const Candidate& c : bin.list) {
+    for (auto c_it = bin.list.begin() + static_cast<std::ptrdiff_t>(bin.first); c_it != bin.list.end(); ++c_it) {
+      const Candidate& c = *c_it;
       const double lower_m = c.center_m - bin.half_diagonal_m - margin_m * (1.0 + c.center_m);
       if (lower_m > 0.0 && lower_m * lower_m > best_sq) break;
       if (out.served[static_cast<std::size_t>(c.uav)] >= capacity || !(premium || c.default_channel)) continue;

@@ -123,7 +123,14 @@ class ChannelSwitcher {
   // keep_regular_coverage: whether UAV `uav` may leave channel 0: another alive channel-0 UAV serves
   // nobody, or every regular user `uav` serves has another alive channel-0 UAV within range
   // (channel_after: the channels once this step's decisions so far apply).
-  [[nodiscard]] static bool regular_users_covered_without(int uav, const Users& users, const Association& association,
+  // What the guard reads of the association: which UAVs serve anyone, and each UAV's regular users.
+  struct CoverageIndex {
+    std::vector<std::uint8_t> busy;   // per UAV: serves a user
+    std::vector<int> first;           // per UAV: its regular users are regular_users[first[i], first[i + 1])
+    std::vector<int> regular_users;   // in user order
+    static CoverageIndex of(const Users& users, const Association& association, int uav_count);
+  };
+  [[nodiscard]] static bool regular_users_covered_without(int uav, const Users& users, const CoverageIndex& coverage,
                                                           const SwarmState& state, const std::vector<int>& channel_after,
                                                           const FleetParams& fleet);
 
