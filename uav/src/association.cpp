@@ -79,7 +79,10 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   struct Bin {
     double center_x_m, center_y_m, half_diagonal_m;
     std::vector<Candidate> list;
-    std::size_t first = 0;  // list[0, first) are full: the UAVs nearest a bin fill first, and stay full
+    // next[c]: the list index from which to look for a UAV with room at or after c (c itself until it is
+    // seen full). A UAV that fills stays full, so a scan skips every full UAV once per bin, not once per
+    // user (a disjoint-set "next" with path compression): the UAVs nearest a bin fill first.
+    std::vector<std::size_t> next;
   };
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (int k : left_out) {
@@ -121,6 +124,8 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     std::sort(bin.list.begin(), bin.list.end(), [](const Candidate& a, const Candidate& c) {
       return a.center_m != c.center_m ? a.center_m < c.center_m : a.uav < c.uav;
     });
+    bin.next.resize(bin.list.size() + 1);
+    for (std::size_t c = 0; c <= bin.list.size(); ++c) bin.next[c] = c;
     return bin;
   };
   auto rooms = static_cast<int>(index.size());
@@ -130,15 +135,33 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     const bool premium = users.classes[u] == UserClass::premium;
     const double x = users.positions_m(0, k), y = users.positions_m(1, k);
     Bin& bin = bin_of(x, y);
-    while (bin.first < bin.list.size() && out.served[static_cast<std::size_t>(bin.list[bin.first].uav)] >= capacity)
-      ++bin.first;
+    // The first index ≥ c of a UAV with room (the list's end if none), compressing the path walked.
+    const auto with_room = [&](std::size_t c) {
+      std::size_t at = c;
+      while (at < bin.list.size()) {
+        if (bin.next[at] != at) {
+          at = bin.next[at];
+        } else if (out.served[static_cast<std::size_t>(bin.list[at].uav)] >= capacity) {
+          bin.next[at] = at + 1;
+          ++at;
+        } else {
+          break;
+        }
+      }
+      while (c < at) {
+        const std::size_t following = bin.next[c];
+        bin.next[c] = at;
+        c = following;
+      }
+      return at;
+    };
     // A UAV at distance c from the centre is at least c − half diagonal from every user of the bin; the
     // margin stands far above the rounding of these distances.
     const double margin_m = 1e-9 * (bin.half_diagonal_m + std::abs(bin.center_x_m) + std::abs(bin.center_y_m)) + 1e-9;
     double best_sq = std::numeric_limits<double>::infinity();
     int best = -1;
-    for (auto c_it = bin.list.begin() + static_cast<std::ptrdiff_t>(bin.first); c_it != bin.list.end(); ++c_it) {
-      const Candidate& c = *c_it;
+    for (std::size_t at = with_room(0); at < bin.list.size(); at = with_room(at + 1)) {
+      const Candidate& c = bin.list[at];
       const double lower_m = c.center_m - bin.half_diagonal_m - margin_m * (1.0 + c.center_m);
       if (lower_m > 0.0 && lower_m * lower_m > best_sq) break;
       if (out.served[static_cast<std::size_t>(c.uav)] >= capacity || !(premium || c.default_channel)) continue;
