@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -22,6 +23,7 @@ namespace cosim::detail {
 
 /// Appends `value` as fmt::format("{:.Nf}", value) would, N = `decimals` ∈ [0, 9].
 inline void append_fixed(std::string& out, double value, int decimals) {
+  assert(decimals >= 0 && decimals <= 9);
   static constexpr double scales[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
   static constexpr std::uint64_t powers[] = {1,      10,      100,      1000,      10000,
                                              100000, 1000000, 10000000, 100000000, 1000000000};
