@@ -164,7 +164,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
       const Candidate& c = bin.list[at];
       const double lower_m = c.center_m - bin.half_diagonal_m - margin_m * (1.0 + c.center_m);
       if (lower_m > 0.0 && lower_m * lower_m > best_sq) break;
-      if (out.served[static_cast<std::size_t>(c.uav)] >= capacity || !(premium || c.default_channel)) continue;
+      if (!(premium || c.default_channel)) continue;  // with_room skipped the full ones
       // The expression of SpatialGrid::nearest, whose answer this is.
       const double dx = c.x_m - x;
       const double dy = c.y_m - y;

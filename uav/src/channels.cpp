@@ -72,6 +72,17 @@ void ChannelSwitcher::RateHistory::push_back(double time_s, double rate_mbps) {
   ++count;
 }
 
+void ChannelSwitcher::RateHistory::restart(double now_s) {
+  head = 0;
+  count = 0;
+  sum_mbps = 0.0;
+  time_sum_s = 0.0;
+  first_seen_s = now_s;
+  mean_mbps = 0.0;
+  has_mean = false;
+  seen_update = 0;
+}
+
 void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, const Association& association,
                                             const UserQos& qos) {
   ++updates_;
@@ -95,11 +106,8 @@ void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, co
         } else {
           it->second = free_slots_.back();
           free_slots_.pop_back();
-          std::vector<std::pair<double, double>> ring = std::move(histories_[static_cast<std::size_t>(it->second)].ring);
-          histories_[static_cast<std::size_t>(it->second)] = RateHistory{};
-          histories_[static_cast<std::size_t>(it->second)].ring = std::move(ring);  // its room, reused
         }
-        histories_[static_cast<std::size_t>(it->second)].first_seen_s = now_s;
+        histories_[static_cast<std::size_t>(it->second)].restart(now_s);
       }
       slot = it->second;
     }

@@ -116,6 +116,8 @@ class ChannelSwitcher {
     [[nodiscard]] const std::pair<double, double>& front() const { return ring[head]; }
     void pop_front();
     void push_back(double time_s, double rate_mbps);
+    /// A new user's empty history from `now_s`, keeping the ring's room (a reused slot's).
+    void restart(double now_s);
   };
   // Marks the UAVs that serve a premium user below target whose rate has not improved, or (reach
   // horizon H > 0) will not reach its target within H at its present rate of improvement (per_user).
