@@ -1,10 +1,10 @@
 // ReceivedPowerTable::sum_at and box_bounds (radio.h), the interference sums' inner loops, in a file of
-// their own: it is
+// their own, built once for baseline x86-64 and once for AVX2 (cpu_dispatch.h: the same bits). It is
 // compiled with -fno-math-errno (uav/CMakeLists.txt) so that GCC may vectorise std::sqrt (sqrtpd); with
 // errno semantics it must keep a scalar call path for negative arguments, which cannot occur here
 // (H² + d² > 0). The results are the same correctly rounded square roots either way.
 
-#include "uav/radio.h"
+#include "received_power_kernels.h"
 
 #include <algorithm>
 #include <bit>
@@ -15,9 +15,62 @@
 namespace uav {
 
 double ReceivedPowerTable::sum_at(const double* xs, const double* ys, std::size_t count, double x, double y) const {
+  return detail::ReceivedPowerKernels::sum_at(detail::best_isa(), *this, xs, ys, count, x, y);
+}
+
+void ReceivedPowerTable::box_bounds(const double* xs, const double* ys, std::size_t count, double x0, double x1,
+                                    double y0, double y1, double* hi, double* lo) const {
+  assert(has_bounds());
+  detail::ReceivedPowerKernels::box_bounds(detail::best_isa(), *this, xs, ys, count, x0, x1, y0, y1, hi, lo);
+}
+
+namespace detail {
+
+double ReceivedPowerKernels::sum_at(Isa isa, const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                    std::size_t count, double x, double y) {
+  assert(isa_available(isa));
+  return isa == Isa::avx2 ? sum_at_avx2(table, xs, ys, count, x, y) : sum_at_baseline(table, xs, ys, count, x, y);
+}
+
+void ReceivedPowerKernels::box_bounds(Isa isa, const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                      std::size_t count, double x0, double x1, double y0, double y1, double* hi,
+                                      double* lo) {
+  assert(isa_available(isa));
+  if (isa == Isa::avx2)
+    box_bounds_avx2(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+  else
+    box_bounds_baseline(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+}
+
+UAV_TARGET_AVX2 double ReceivedPowerKernels::sum_at_avx2(const ReceivedPowerTable& table, const double* xs,
+                                                         const double* ys, std::size_t count, double x, double y) {
+  return sum_at_body(table, xs, ys, count, x, y);
+}
+
+UAV_TARGET_BASELINE double ReceivedPowerKernels::sum_at_baseline(const ReceivedPowerTable& table, const double* xs,
+                                                                 const double* ys, std::size_t count, double x,
+                                                                 double y) {
+  return sum_at_body(table, xs, ys, count, x, y);
+}
+
+UAV_TARGET_AVX2 void ReceivedPowerKernels::box_bounds_avx2(const ReceivedPowerTable& table, const double* xs,
+                                                           const double* ys, std::size_t count, double x0, double x1,
+                                                           double y0, double y1, double* hi, double* lo) {
+  box_bounds_body(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+}
+
+UAV_TARGET_BASELINE void ReceivedPowerKernels::box_bounds_baseline(const ReceivedPowerTable& table, const double* xs,
+                                                                   const double* ys, std::size_t count, double x0,
+                                                                   double x1, double y0, double y1, double* hi,
+                                                                   double* lo) {
+  box_bounds_body(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+}
+
+double ReceivedPowerKernels::sum_at_body(const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                                std::size_t count, double x, double y) {
   constexpr std::size_t block = 128;
   alignas(64) double scaled[block];
-  const double h = altitude_m_, h2 = altitude_sq_m2_, n = static_cast<double>(intervals_);
+  const double h = table.altitude_m_, h2 = table.altitude_sq_m2_, n = static_cast<double>(table.intervals_);
   double total = 0.0;
   for (std::size_t first = 0; first < count; first += block) {
     const std::size_t len = std::min(block, count - first);
@@ -29,20 +82,20 @@ double ReceivedPowerTable::sum_at(const double* xs, const double* ys, std::size_
       const double dy = by[j] - y;
       scaled[j] = h / std::sqrt(h2 + (dx * dx + dy * dy)) * n;
     }
-    for (std::size_t j = 0; j < len; ++j) total += lerp(scaled[j]);
+    for (std::size_t j = 0; j < len; ++j) total += table.lerp(scaled[j]);
   }
   return total;
 }
 
-void ReceivedPowerTable::box_bounds(const double* xs, const double* ys, std::size_t count, double x0, double x1,
-                                    double y0, double y1, double* hi, double* lo) const {
-  assert(has_bounds());
+void ReceivedPowerKernels::box_bounds_body(const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                                  std::size_t count, double x0, double x1, double y0, double y1,
+                                                  double* hi, double* lo) {
   constexpr std::size_t block = 128;
   alignas(64) std::uint64_t near_bin[block];
   alignas(64) std::uint64_t far_bin[block];
-  const double h2 = altitude_sq_m2_, cap = envelope_cap_w_;
-  const std::uint64_t base = envelope_base_bits_;
-  constexpr int shift = 52 - envelope_mantissa_bits;
+  const double h2 = table.altitude_sq_m2_, cap = table.envelope_cap_w_;
+  const std::uint64_t base = table.envelope_base_bits_;
+  constexpr int shift = 52 - ReceivedPowerTable::envelope_mantissa_bits;
   for (std::size_t first = 0; first < count; first += block) {
     const std::size_t len = std::min(block, count - first);
     const double* bx = xs + first;
@@ -61,10 +114,11 @@ void ReceivedPowerTable::box_bounds(const double* xs, const double* ys, std::siz
     }
     // P at the near bin's lower edge bounds the power from above, at the far bin's upper edge from below.
     for (std::size_t j = 0; j < len; ++j) {
-      hi[first + j] = envelope_[near_bin[j]];
-      lo[first + j] = envelope_[far_bin[j] + 1];
+      hi[first + j] = table.envelope_[near_bin[j]];
+      lo[first + j] = table.envelope_[far_bin[j] + 1];
     }
   }
 }
 
+}  // namespace detail
 }  // namespace uav

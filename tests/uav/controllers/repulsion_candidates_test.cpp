@@ -89,11 +89,23 @@ TEST(RepulsionCandidates, TheTermsAreThePerPairTermsBitsInsideTheSetAndPlusZeroO
   list.x_m[8] = user.x() + std::nextafter(300.0, 400.0), list.y_m[8] = user.y();
   const double eps = 1e-4, weight = 3.75;
   const int serving = 3 * 10, attractor = 3 * 11;
+  // Every build of the kernel this CPU runs (cpu_dispatch.h: baseline x86-64 and AVX2), and the one
+  // repulsion_terms picks: each gives the scalar expression's bits.
+  std::vector<detail::Isa> builds{detail::Isa::baseline};
+  if (detail::isa_available(detail::Isa::avx2)) builds.push_back(detail::Isa::avx2);
+  for (const detail::Isa isa : builds)
+  for (const bool dispatched : {false, true})
   for (const int pushed_channel : {-1, 1}) {
+    SCOPED_TRACE(::testing::Message() << "isa " << static_cast<int>(isa) << (dispatched ? ", dispatched" : "")
+                                      << ", pushed channel " << pushed_channel);
     std::vector<double> tx(count), ty(count);
     std::vector<double> in(count);
-    detail::repulsion_terms(list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel, range_sq, tx.data(),
-                            ty.data(), in.data());
+    if (dispatched)
+      detail::repulsion_terms(list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel, range_sq,
+                              tx.data(), ty.data(), in.data());
+    else
+      detail::repulsion_terms_for(isa, list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel,
+                                  range_sq, tx.data(), ty.data(), in.data());
     int inside = 0;
     for (std::size_t c = 0; c < count; ++c) {
       // The expression the per-user query evaluated (qos.cpp before the bins), and its set.

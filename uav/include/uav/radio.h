@@ -13,6 +13,10 @@
 
 namespace uav {
 
+namespace detail {
+struct ReceivedPowerKernels;  // sum_at's and box_bounds' loops, one build per instruction set
+}
+
 /// Radio parameters (the paper's Table 1 as defaults). Every field: unit, valid range.
 struct RadioParams {
   double carrier_hz = 2.0e9;       ///< f_c [Hz], (0, 1e12).
@@ -105,8 +109,8 @@ class ReceivedPowerTable {
   /// summed in j order: the same terms, and the same bits, as adding at_sq(dx² + dy²) for j = 0, 1, ….
   /// Why: the interference sum is the O(users × UAVs) hot loop. The square roots and divisions of a
   /// block of transmitters run first as a branch-free loop over structure-of-arrays data, which the
-  /// compiler vectorises (2 lanes with SSE2, 4 with AVX); the table lookups and the sum follow. No
-  /// allocation.
+  /// compiler vectorises (2 lanes with SSE2; 4 with AVX2, which the loop uses when the CPU has it, with the
+  /// same bits: uav/src/cpu_dispatch.h); the table lookups and the sum follow. No allocation.
   [[nodiscard]] double sum_at(const double* xs, const double* ys, std::size_t count, double x, double y) const;
 
   /// Bounds for the approximate interference sum (approximate_interference.h), available when the table
@@ -130,6 +134,8 @@ class ReceivedPowerTable {
   [[nodiscard]] bool non_increasing_in_distance() const { return non_increasing_; }
 
  private:
+  friend struct detail::ReceivedPowerKernels;
+
   // The table at x = u·intervals ∈ [0, intervals]: v[i] + t·(v[i+1] − v[i]), t = x − i.
   [[nodiscard]] double lerp(double x) const {
     int i = static_cast<int>(x);

@@ -13,6 +13,8 @@
 #include "uav/spatial_grid.h"
 #include "uav/state.h"
 
+#include "../cpu_dispatch.h"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -56,8 +58,14 @@ class RepulsionCandidates {
 /// ε‖z‖²) (sigma_gradient's operations and order, then the weight), when the candidate is in the user's
 /// set (its id is neither `serving` nor `attractor`, its channel is `pushed_channel` unless that is -1,
 /// and ‖z‖² ≤ `range_sq_m2`; in_set[c] = 1.0), else +0.0 (in_set[c] = 0.0). One branch-free loop that GCC
-/// vectorises (repulsion_kernel.cpp is compiled with -fno-math-errno, which changes no result).
+/// vectorises (repulsion_kernel.cpp is compiled with -fno-math-errno, which changes no result), with AVX2
+/// when the CPU has it (the same bits: cpu_dispatch.h).
 void repulsion_terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
                      int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set);
+
+/// repulsion_terms built for `isa` (which must be isa_available()): tests compare the builds' bits.
+void repulsion_terms_for(Isa isa, const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
+                         int serving, int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty,
+                         double* in_set);
 
 }  // namespace uav::detail

@@ -2,9 +2,11 @@
 // own: compiled with -fno-math-errno (uav/CMakeLists.txt) so that GCC vectorises std::sqrt and the
 // divisions (sqrtpd, divpd); with errno semantics it keeps a scalar call path for negative arguments,
 // which cannot occur here (1 + ε‖z‖² ≥ 1). Square roots and quotients are correctly rounded either way.
+// Built once for baseline x86-64 and once for AVX2, with the same bits (cpu_dispatch.h).
 
 #include "repulsion_candidates.h"
 
+#include <cassert>
 #include <cmath>
 
 namespace uav::detail {
@@ -42,15 +44,43 @@ void terms(const CandidateList& list, double x, double y, double epsilon_per_m2,
   }
 }
 
-}  // namespace
-
-void repulsion_terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
-                     int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set) {
+void terms_any_isa(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
+                   int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set) {
   // Ids and channels as doubles (exact below 2^53): SSE2 has no 64-bit integer comparison.
   if (pushed_channel < 0)
     terms<true>(list, x, y, epsilon_per_m2, weight, serving, attractor, -1.0, range_sq_m2, tx, ty, in_set);
   else
     terms<false>(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+}
+
+UAV_TARGET_AVX2 void terms_avx2(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
+                                int serving, int attractor, int pushed_channel, double range_sq_m2, double* tx,
+                                double* ty, double* in_set) {
+  terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+}
+
+UAV_TARGET_BASELINE void terms_baseline(const CandidateList& list, double x, double y, double epsilon_per_m2,
+                                        double weight, int serving, int attractor, int pushed_channel,
+                                        double range_sq_m2, double* tx, double* ty, double* in_set) {
+  terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+}
+
+}  // namespace
+
+void repulsion_terms_for(Isa isa, const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
+                         int serving, int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty,
+                         double* in_set) {
+  assert(isa_available(isa));
+  if (isa == Isa::avx2)
+    terms_avx2(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+  else
+    terms_baseline(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+}
+
+void repulsion_terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
+                     int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set) {
+  repulsion_terms_for(best_isa(), list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2,
+                      tx, ty, in_set);
 }
 
 }  // namespace uav::detail

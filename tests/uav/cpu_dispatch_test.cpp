@@ -1,0 +1,133 @@
+// The hot kernels' two builds (uav/src/cpu_dispatch.h: baseline x86-64 and AVX2) give the same bits, so
+// that a run's outputs do not depend on the CPU it ran on. The repulsion kernel's builds are checked in
+// controllers/repulsion_candidates_test.cpp; the regression hashes (tests/regression) check whole runs.
+
+#include "cpu_dispatch.h"
+#include "received_power_kernels.h"
+
+#include "uav/radio.h"
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace uav {
+namespace {
+
+using detail::Isa;
+using detail::ReceivedPowerKernels;
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+std::vector<Isa> builds_this_cpu_runs() {
+  std::vector<Isa> builds{Isa::baseline};
+  if (detail::isa_available(Isa::avx2)) builds.push_back(Isa::avx2);
+  return builds;
+}
+
+// Transmitters in a few shapes: random over 3 km, stacked on one spot, very far, at huge coordinates.
+struct Transmitters {
+  std::vector<double> xs, ys;
+};
+
+std::vector<Transmitters> transmitter_sets() {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> near(-1500.0, 1500.0), far(1e5, 1e7);
+  std::vector<Transmitters> sets;
+  for (const std::size_t count : {0u, 1u, 3u, 4u, 5u, 127u, 128u, 129u, 300u, 1001u}) {
+    Transmitters t;
+    for (std::size_t j = 0; j < count; ++j) {
+      t.xs.push_back(near(rng));
+      t.ys.push_back(near(rng));
+    }
+    sets.push_back(t);
+  }
+  Transmitters stacked{std::vector<double>(9, 5.0), std::vector<double>(9, -5.0)};
+  Transmitters distant;
+  for (int j = 0; j < 70; ++j) {
+    distant.xs.push_back(far(rng));
+    distant.ys.push_back(j % 2 == 0 ? -far(rng) : far(rng));
+  }
+  sets.push_back(stacked);
+  sets.push_back(distant);
+  return sets;
+}
+
+TEST(CpuDispatch, TheBestBuildIsAvx2ExactlyWhereTheCpuRunsIt) {
+  EXPECT_TRUE(detail::isa_available(Isa::baseline));
+  EXPECT_EQ(detail::best_isa(), detail::isa_available(Isa::avx2) ? Isa::avx2 : Isa::baseline);
+#if UAV_AVX2_BUILD
+  __builtin_cpu_init();
+  EXPECT_EQ(detail::isa_available(Isa::avx2), __builtin_cpu_supports("avx2") != 0);
+#endif
+  // CI's machine has AVX2: there the comparisons below run both builds, not only one.
+  const char* require_all = std::getenv("UAVCOSIM_REQUIRE_ALL");
+  if (require_all != nullptr && std::string(require_all) == "1") {
+    EXPECT_TRUE(detail::isa_available(Isa::avx2)) << "UAVCOSIM_REQUIRE_ALL=1 and this CPU cannot run the AVX2 build";
+  }
+}
+
+TEST(ReceivedPowerKernels, SumAtOfEveryBuildIsTheInOrderSumOfAtSqBitForBit) {
+  const ReceivedPowerTable power(RadioParams{}, 100.0);
+  const std::vector<Transmitters> sets = transmitter_sets();
+  const std::vector<Eigen::Vector2d> receivers{{0.0, 0.0}, {12.5, -40.25}, {5.0, -5.0}, {1400.0, 1490.0},
+                                               {-3e6, 2e6}, {0.1, 1e-9}};
+  for (const Isa isa : builds_this_cpu_runs()) {
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+      const Transmitters& t = sets[s];
+      for (const Eigen::Vector2d& r : receivers) {
+        // The sum the docs define: at_sq of each transmitter in index order.
+        double expected = 0.0;
+        for (std::size_t j = 0; j < t.xs.size(); ++j) {
+          const double dx = t.xs[j] - r.x(), dy = t.ys[j] - r.y();
+          expected += power.at_sq(dx * dx + dy * dy);
+        }
+        const double got = ReceivedPowerKernels::sum_at(isa, power, t.xs.data(), t.ys.data(), t.xs.size(), r.x(), r.y());
+        EXPECT_EQ(bits(got), bits(expected)) << "isa " << static_cast<int>(isa) << ", set " << s << " of "
+                                             << t.xs.size() << ", receiver " << r.transpose();
+        EXPECT_EQ(bits(power.sum_at(t.xs.data(), t.ys.data(), t.xs.size(), r.x(), r.y())), bits(expected));
+      }
+    }
+  }
+}
+
+TEST(ReceivedPowerKernels, BoxBoundsOfEveryBuildAreTheBaselineBuildsBitForBit) {
+  RadioParams radio;
+  radio.interference_tolerance = 0.05;  // a table with the bounds' envelope
+  const ReceivedPowerTable power(radio, 100.0);
+  ASSERT_TRUE(power.has_bounds());
+  const std::vector<Transmitters> sets = transmitter_sets();
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  const std::vector<Box> boxes{{0.0, 50.0, 0.0, 50.0}, {-1e3, 1e3, -20.0, 20.0}, {4.0, 6.0, -6.0, -4.0},
+                               {2e6, 2.1e6, -1e6, -0.9e6}};
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    const Transmitters& t = sets[s];
+    for (const Box& b : boxes) {
+      std::vector<double> hi_base(t.xs.size()), lo_base(t.xs.size());
+      ReceivedPowerKernels::box_bounds(Isa::baseline, power, t.xs.data(), t.ys.data(), t.xs.size(), b.x0, b.x1, b.y0,
+                                       b.y1, hi_base.data(), lo_base.data());
+      for (std::size_t j = 0; j < t.xs.size(); ++j) ASSERT_GE(hi_base[j], lo_base[j]) << j;
+      for (const Isa isa : builds_this_cpu_runs()) {
+        std::vector<double> hi(t.xs.size()), lo(t.xs.size());
+        ReceivedPowerKernels::box_bounds(isa, power, t.xs.data(), t.ys.data(), t.xs.size(), b.x0, b.x1, b.y0, b.y1,
+                                         hi.data(), lo.data());
+        for (std::size_t j = 0; j < t.xs.size(); ++j) {
+          EXPECT_EQ(bits(hi[j]), bits(hi_base[j])) << "isa " << static_cast<int>(isa) << ", set " << s << ", " << j;
+          EXPECT_EQ(bits(lo[j]), bits(lo_base[j])) << "isa " << static_cast<int>(isa) << ", set " << s << ", " << j;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace uav
