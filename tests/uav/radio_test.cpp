@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace uav {
@@ -74,18 +75,38 @@ TEST(Radio, ShannonRateOfSinrOneIsTheBandwidth) {
   EXPECT_DOUBLE_EQ(shannon_rate_mbps(0.0, 15e6), 0.0);
 }
 
-TEST(ReceivedPowerTable, MatchesTheExactFormulaWithin1e5To30HAnd1e4To100H) {
-  for (double delta : {2.0, 2.7, 4.0}) {
-    RadioParams radio;
+TEST(ReceivedPowerTable, MatchesTheExactFormulaWithin5e6AtAnyDistanceUpTo1000H) {
+  // The lerp's error is set by the bin width (2^-10 of w) and the curvature of P_r in w: largest where
+  // line of sight is lost (steep environments) and with a large exponent; measured at most 2.5e-6.
+  RadioParams dense_urban;
+  dense_urban.env_a = 27.23, dense_urban.env_b = 0.08, dense_urban.eta_los_db = 2.3, dense_urban.eta_nlos_db = 34.0;
+  for (const RadioParams& environment : {RadioParams{}, dense_urban})
+  for (double delta : {2.0, 2.7, 4.0})
+  for (double altitude : {10.0, 100.0, 1000.0}) {
+    RadioParams radio = environment;
     radio.pathloss_exponent = delta;
-    const ReceivedPowerTable table(radio, 100.0);
-    for (double d = 0.0; d <= 10000.0; d += 7.3) {
-      const double exact = received_power_mw(d, 100.0, radio);
-      // Far away F(u) ~ u^δ bends most relative to its size; the power there is 30+ dB down anyway.
-      const double tolerance = d <= 3000.0 ? 1e-5 : 1e-4;
-      EXPECT_NEAR(table.at_sq(d * d) / exact, 1.0, tolerance) << "delta " << delta << " d " << d;
+    const ReceivedPowerTable table(radio, altitude);
+    // Steps that are no multiple of a bin: directly below, then out to 1000·H on a geometric grid.
+    for (double d = 0.0; d <= 1000.0 * altitude; d = d < altitude ? d + 0.0173 * altitude : d * 1.0031) {
+      const double exact = received_power_mw(d, altitude, radio);
+      EXPECT_NEAR(table.at_sq(d * d) / exact, 1.0, 5e-6) << "delta " << delta << " H " << altitude << " d " << d;
     }
   }
+}
+
+TEST(ReceivedPowerTable, MeetsTheFormulaDirectlyBelowAndIsFlatBeyondItsLastBin) {
+  const RadioParams radio;
+  const ReceivedPowerTable table(radio, 100.0);
+  for (const double altitude : {64.0, 100.0, 1000.0}) {
+    const ReceivedPowerTable at(radio, altitude);
+    EXPECT_NEAR(at.at_sq(0.0) / received_power_mw(0.0, altitude, radio), 1.0, 1e-12) << altitude;
+  }
+  // Beyond 2^20·H the power is held at its value there, far below anything a sum could notice.
+  const double last = table.at_sq(1e4 * std::exp2(41.0));
+  EXPECT_EQ(table.at_sq(1e4 * std::exp2(45.0)), last);
+  EXPECT_EQ(table.at_sq(std::numeric_limits<double>::max()), last);
+  EXPECT_LT(last, 1e-12 * table.at_sq(0.0));
+  EXPECT_GT(last, 0.0);
 }
 
 TEST(RadioParams, RefusesBadValuesNamingTheParameter) {

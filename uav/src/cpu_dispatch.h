@@ -1,14 +1,14 @@
 #pragma once
 // Hot kernels built twice, for baseline x86-64 (SSE2, 2 doubles a vector) and for AVX2 (4 a vector), the
 // one to run picked once per process from the CPU. Why: the default build must stay portable (no -march
-// in it), yet the interference sum and the repulsion terms spend most of their time in square roots and
-// divisions, which AVX2 does four at a time (1.8× faster on the interference loop here, docs/performance.md).
+// in it), yet the kernels' vectorised loops (the interference sum's bins and places, the repulsion's square
+// roots and divisions) do twice the work per instruction with AVX2 (docs/performance.md has the figures).
 //
-// Both builds give the same bits: a kernel's source is the same, square root, division, multiplication,
-// addition and subtraction are correctly rounded IEEE 754 operations at every vector width, the order of
-// every sum is the source's, and neither build may contract a·b + c into a fused multiply-add (AVX2 does
-// not imply FMA, and the kernels' files are compiled with -ffp-contract=off). tests/uav/cpu_dispatch_test.cpp
-// compares the two builds' outputs bit for bit.
+// Both builds give the same bits: a kernel's source is the same, integer operations are exact, square root,
+// division, multiplication, addition and subtraction are correctly rounded IEEE 754 operations at every
+// vector width, the order of every sum is the source's, and neither build may contract a·b + c into a fused
+// multiply-add (AVX2 does not imply FMA, and the kernels' files are compiled with -ffp-contract=off).
+// tests/uav/cpu_dispatch_test.cpp compares the two builds' outputs bit for bit.
 
 #if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
 #define UAV_AVX2_BUILD 1

@@ -95,24 +95,37 @@ LinkBudget link_budget(const RadioParams& radio, double altitude_m, double comm_
   return budget;
 }
 
-ReceivedPowerTable::ReceivedPowerTable(const RadioParams& radio, double altitude_m, int intervals)
-    : altitude_m_(altitude_m), altitude_sq_m2_(altitude_m * altitude_m), intervals_(intervals) {
+ReceivedPowerTable::ReceivedPowerTable(const RadioParams& radio, double altitude_m, int mantissa_bits)
+    : altitude_m_(altitude_m), altitude_sq_m2_(altitude_m * altitude_m), shift_(52 - mantissa_bits) {
   radio.validate();
   detail::check_positive("uav.altitude_m", altitude_m);
-  if (intervals < 16) throw std::invalid_argument("ReceivedPowerTable: intervals must be >= 16");
-  std::vector<double> values(static_cast<std::size_t>(intervals) + 1);
-  values[0] = 0.0;  // s = 0: infinitely far away
-  for (int i = 1; i <= intervals; ++i) {
-    const double u = static_cast<double>(i) / intervals;
-    // u = H / sqrt(H² + d²)  ⇒  d = H·sqrt(1/u² − 1)
-    const double horizontal_m = altitude_m * std::sqrt(std::max(0.0, 1.0 / (u * u) - 1.0));
-    values[static_cast<std::size_t>(i)] = received_power_mw(horizontal_m, altitude_m, radio);
+  if (mantissa_bits < 4 || mantissa_bits > 16)
+    throw std::invalid_argument("ReceivedPowerTable: mantissa_bits must be in [4, 16]");
+  // Bins over s = d² from s_0, the power of two at or below H²·2^−48 (d_0 ≤ 2^−24·H), so that every bin
+  // lies inside one binade, where s is linear in its bits. Why d² and not H² + d²: P_r bends as
+  // sqrt(s) = d directly below the UAV (the elevation angle is 90° − d/H), which bins of H² + d² could not
+  // follow (2.5 % off within a few metres in a dense-urban environment); bins in d² shrink with d.
+  place_mask_ = (std::uint64_t{1} << shift_) - 1;
+  double s0 = std::exp2(std::floor(std::log2(altitude_sq_m2_)) - 48.0);
+  if (s0 > std::ldexp(altitude_sq_m2_, -48)) s0 *= 0.5;  // log2 rounded up to an integer
+  base_bits_ = std::bit_cast<std::uint64_t>(s0);
+  floor_sq_m2_ = s0;
+  place_scale_ = std::exp2(mantissa_bits);
+  const std::size_t table_bins = static_cast<std::size_t>(kBinades) << mantissa_bits;
+  cap_sq_m2_ = std::bit_cast<double>(base_bits_ + (static_cast<std::uint64_t>(table_bins - 1) << shift_));
+  // P_r at every bin's lower edge s_i (horizontal distance sqrt(s_i)) and at the last bin's upper edge.
+  std::vector<double> values(table_bins + 1);
+  for (std::size_t i = 0; i <= table_bins; ++i) {
+    const double s_i = std::bit_cast<double>(base_bits_ + (static_cast<std::uint64_t>(i) << shift_));
+    values[i] = received_power_mw(std::sqrt(s_i), altitude_m, radio);
   }
-  samples_.resize(static_cast<std::size_t>(intervals));
-  for (std::size_t i = 0; i < samples_.size(); ++i) {
+  samples_.resize(table_bins);
+  for (std::size_t i = 0; i < table_bins; ++i) {
     samples_[i] = {values[i], values[i + 1] - values[i]};
-    if (!(values[i + 1] >= values[i])) non_increasing_ = false;
+    if (!(values[i + 1] <= values[i])) non_increasing_ = false;
   }
+  // s is clamped to the last bin's lower edge (t = 0 there): its step is never used.
+  samples_[table_bins - 1].step = 0.0;
   if (radio.interference_tolerance > 0.0 && non_increasing_) {
     // box_bounds' envelope (radio.h). Only with the approximation on: the exact sum does not use it.
     const int shift = 52 - envelope_mantissa_bits;
@@ -124,7 +137,7 @@ ReceivedPowerTable::ReceivedPowerTable(const RadioParams& radio, double altitude
     envelope_.resize(bins + 1);
     for (std::size_t i = 0; i < bins; ++i) {
       const double w = std::bit_cast<double>(envelope_base_bits_ + (static_cast<std::uint64_t>(i) << shift));
-      envelope_[i] = lerp(altitude_m_ / std::sqrt(w) * static_cast<double>(intervals_));
+      envelope_[i] = at_sq(std::max(w - altitude_sq_m2_, 0.0));
     }
     envelope_[bins] = 0.0;
   }

@@ -1,8 +1,7 @@
 // ReceivedPowerTable::sum_at and box_bounds (radio.h), the interference sums' inner loops, in a file of
-// their own, built once for baseline x86-64 and once for AVX2 (cpu_dispatch.h: the same bits). It is
-// compiled with -fno-math-errno (uav/CMakeLists.txt) so that GCC may vectorise std::sqrt (sqrtpd); with
-// errno semantics it must keep a scalar call path for negative arguments, which cannot occur here
-// (H² + d² > 0). The results are the same correctly rounded square roots either way.
+// their own, built once for baseline x86-64 and once for AVX2 (cpu_dispatch.h: the same bits; the file is
+// compiled with -ffp-contract=off, uav/CMakeLists.txt). Neither loop has a square root or a division:
+// the table is indexed by the bits of d² (radio.h).
 
 #include "received_power_kernels.h"
 
@@ -67,22 +66,34 @@ UAV_TARGET_BASELINE void ReceivedPowerKernels::box_bounds_baseline(const Receive
 }
 
 double ReceivedPowerKernels::sum_at_body(const ReceivedPowerTable& table, const double* xs, const double* ys,
-                                                std::size_t count, double x, double y) {
+                                         std::size_t count, double x, double y) {
   constexpr std::size_t block = 128;
-  alignas(64) double scaled[block];
-  const double h = table.altitude_m_, h2 = table.altitude_sq_m2_, n = static_cast<double>(table.intervals_);
+  alignas(64) std::uint64_t bin[block];
+  alignas(64) double place[block];
+  const double floor = table.floor_sq_m2_, cap = table.cap_sq_m2_, scale = table.place_scale_;
+  const std::uint64_t base = table.base_bits_, mask = table.place_mask_;
+  constexpr std::uint64_t one = ReceivedPowerTable::kOneBits;
+  const int shift = table.shift_;
+  const ReceivedPowerTable::Sample* const samples = table.samples_.data();
   double total = 0.0;
   for (std::size_t first = 0; first < count; first += block) {
     const std::size_t len = std::min(block, count - first);
     const double* bx = xs + first;
     const double* by = ys + first;
-    // Vectorised: u·intervals per transmitter (the same expression as at_sq).
+    // Vectorised: each transmitter's bin and place in it (at_sq's and lerp's expressions).
     for (std::size_t j = 0; j < len; ++j) {
       const double dx = bx[j] - x;
       const double dy = by[j] - y;
-      scaled[j] = h / std::sqrt(h2 + (dx * dx + dy * dy)) * n;
+      const double sq = std::min(std::max(dx * dx + dy * dy, floor), cap);
+      const std::uint64_t offset = std::bit_cast<std::uint64_t>(sq) - base;
+      bin[j] = offset >> shift;
+      place[j] = (std::bit_cast<double>((offset & mask) | one) - 1.0) * scale;
     }
-    for (std::size_t j = 0; j < len; ++j) total += table.lerp(scaled[j]);
+    // The lookups and the sum, in j order.
+    for (std::size_t j = 0; j < len; ++j) {
+      const ReceivedPowerTable::Sample& s = samples[bin[j]];
+      total += s.value + place[j] * s.step;
+    }
   }
   return total;
 }

@@ -6,6 +6,8 @@
 /// Geometry: a UAV at altitude H [m] and a ground user at horizontal distance d [m] are D = sqrt(H²+d²)
 /// apart; the elevation angle is θ = atan(H/d) in degrees (90° straight below the UAV).
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -86,29 +88,34 @@ struct LinkBudget {
 
 /// Received power as a function of horizontal distance, tabulated for the O(users × UAVs) loops.
 ///
-/// Why: P_r depends on (H, d) only through u = sin θ = H / sqrt(H² + d²), since D^−δ = (u/H)^δ and P_LoS
-/// is a function of θ. So P_r = P_t·(c/4πf_c)^δ·H^−δ · F(u) with F(u) = u^δ·10^(−η(u)/10), smooth on
-/// [0, 1]. A uniform table of F over u replaces log10/exp/pow per pair by one square root, one division
-/// and a lerp; its relative error against received_power_mw is below 1e-5 up to 30·H horizontally and
-/// below 1e-4 up to 100·H (tested). Sampling in sin θ
-/// rather than sin²θ keeps enough samples at the low elevations where line of sight is lost.
+/// Why: at a fixed altitude P_r depends on the pair only through s = d² [m²], which the interference sum
+/// has without a square root, and it needs one P_r per pair. The table samples P_r at the doubles s_i
+/// whose bits are those of s_0 (the power of two at or below H²·2^−48) plus i·2^(52 − b), b =
+/// mantissa_bits: 2^b samples per binade of s, each bin 2^−b of its binade wide, over 88 binades (d from
+/// 2^−24·H to 2^20·H). A pair's bin is then the bits of s less those of s_0, shifted right, and t ∈ [0, 1),
+/// its place in the bin, the low bits: P_r ≈ T[i] + t·(T[i+1] − T[i]), linear in s inside the bin. No
+/// square root, division, logarithm or power per pair: three multiplications and additions for s,
+/// integer operations, one lookup and a lerp (the sum's loop vectorises all but the lookup). Bins in d²
+/// are narrow where P_r bends most, directly below the UAV (as 90° − d/H, the elevation angle). Its
+/// relative error against received_power_mw is below 5e-6 at every distance up to 1000·H, in open and
+/// dense-urban environments, δ from 2 to 4 (tested); closer than 2^−24·H (6 µm at 100 m) P_r is its value
+/// there, beyond 2^20·H its value there.
 class ReceivedPowerTable {
  public:
-  /// Tabulates P_r for `radio` at `altitude_m` [m] over `intervals` (≥ 16) steps of u. Throws
-  /// std::invalid_argument naming radio.interference_tolerance when that is on (> 0) and the table is not
-  /// non_increasing_in_distance(): its error bound would not hold.
-  ReceivedPowerTable(const RadioParams& radio, double altitude_m, int intervals = 16384);
+  /// Tabulates P_r for `radio` at `altitude_m` [m], 2^`mantissa_bits` samples per binade of w,
+  /// `mantissa_bits` in [4, 16]. Throws std::invalid_argument naming radio.interference_tolerance when
+  /// that is on (> 0) and the table is not non_increasing_in_distance(): its error bound would not hold.
+  ReceivedPowerTable(const RadioParams& radio, double altitude_m, int mantissa_bits = 10);
 
-  /// P_r [mW] at squared horizontal distance `horizontal_sq_m2` [m²].
+  /// P_r [mW] at squared horizontal distance `horizontal_sq_m2` [m²] (≥ 0).
   [[nodiscard]] double at_sq(double horizontal_sq_m2) const {
-    const double x = altitude_m_ / std::sqrt(altitude_sq_m2_ + horizontal_sq_m2) * static_cast<double>(intervals_);
-    return lerp(x);
+    return lerp(std::min(std::max(horizontal_sq_m2, floor_sq_m2_), cap_sq_m2_));
   }
 
   /// Σ_j P_r [mW] from the `count` transmitters at (`xs[j]`, `ys[j]`) [m] to a receiver at (x, y) [m],
   /// summed in j order: the same terms, and the same bits, as adding at_sq(dx² + dy²) for j = 0, 1, ….
-  /// Why: the interference sum is the O(users × UAVs) hot loop. The square roots and divisions of a
-  /// block of transmitters run first as a branch-free loop over structure-of-arrays data, which the
+  /// Why: the interference sum is the O(users × UAVs) hot loop. The bins and places of a block of
+  /// transmitters are computed first by a branch-free loop over structure-of-arrays data, which the
   /// compiler vectorises (2 lanes with SSE2; 4 with AVX2, which the loop uses when the CPU has it, with the
   /// same bits: uav/src/cpu_dispatch.h); the table lookups and the sum follow. No allocation.
   [[nodiscard]] double sum_at(const double* xs, const double* ys, std::size_t count, double x, double y) const;
@@ -118,16 +125,16 @@ class ReceivedPowerTable {
   /// transmitters at (`xs[j]`, `ys[j]`) [m] and the box [x0, x1] × [y0, y1] [m]: hi[j] ≥ at_sq(ρ²) ≥ lo[j]
   /// [mW] for every receiver in the box at horizontal distance ρ (to a relative 1e-15, the rounding of a
   /// look-up where two samples meet). Why: the bounds come from a monotone envelope of at_sq indexed by the
-  /// bits of w = H² + ρ², for the box's least and greatest ρ, so that a bound costs no square root and
-  /// no division (at_sq costs one of each): they are at most 2^−10 in w (≲ 0.4 % in P) looser than
-  /// at_sq at those distances. Vectorised as sum_at; no allocation.
+  /// bits of w = H² + ρ², for the box's least and greatest ρ (the envelope's bin edge, where at_sq is a
+  /// sample, so that a bound costs a lookup and no lerp): they are at most 2^−10 in w (≲ 0.4 % in P)
+  /// looser than at_sq at those distances. Vectorised as sum_at; no allocation.
   void box_bounds(const double* xs, const double* ys, std::size_t count, double x0, double x1, double y0, double y1,
                   double* hi, double* lo) const;
   [[nodiscard]] bool has_bounds() const { return !envelope_.empty(); }
 
   [[nodiscard]] double altitude_m() const { return altitude_m_; }
 
-  /// True when the samples never decrease with u, so that at_sq never increases with the distance
+  /// True when the samples never increase with s, so that at_sq never increases with the distance
   /// (beyond a rounding of one ulp where two samples meet). It holds whenever η_NLoS ≥ η_LoS (F(u) is
   /// then a product of non-decreasing factors) and may fail otherwise. Why: the approximate interference
   /// sum bounds a cell's received powers by those at its nearest and farthest points, which needs it.
@@ -136,29 +143,39 @@ class ReceivedPowerTable {
  private:
   friend struct detail::ReceivedPowerKernels;
 
-  // The table at x = u·intervals ∈ [0, intervals]: v[i] + t·(v[i+1] − v[i]), t = x − i.
-  [[nodiscard]] double lerp(double x) const {
-    int i = static_cast<int>(x);
-    if (i >= intervals_) i = intervals_ - 1;
-    const double t = x - static_cast<double>(i);
-    const Sample& s = samples_[static_cast<std::size_t>(i)];
-    return s.value + t * s.step;
+  // The table at s = d² ∈ [s_0, cap_sq_m2_]: T[i] + t·(T[i+1] − T[i]), i the bin of s and t ∈ [0, 1) its
+  // place in the bin, both from the bits of s less those of s_0 (positive doubles order as their bits;
+  // s_0 is a power of two, so the difference's low bits are s's own, linear in s within a binade).
+  // t = (those low `shift_` bits)·2^−shift_, exactly: the bits under 1.0's exponent, less 1, times 2^b.
+  [[nodiscard]] double lerp(double s) const {
+    const std::uint64_t offset = std::bit_cast<std::uint64_t>(s) - base_bits_;
+    const std::uint64_t i = offset >> shift_;
+    const double t = (std::bit_cast<double>((offset & place_mask_) | kOneBits) - 1.0) * place_scale_;
+    const Sample& sample = samples_[static_cast<std::size_t>(i)];
+    return sample.value + t * sample.step;
   }
+  static constexpr std::uint64_t kOneBits = 0x3ff0000000000000ULL;  // the bits of 1.0
 
   struct Sample {
-    double value;  // P_r [mW] at u = sin θ = i / intervals
+    double value;  // P_r [mW] at s_i
     double step;   // value at i + 1 minus value at i [mW] (one cache line holds both)
   };
   double altitude_m_;
   double altitude_sq_m2_;
-  int intervals_;
+  int shift_;                     // 52 − mantissa bits
+  std::uint64_t base_bits_ = 0;   // bits of s_0
+  std::uint64_t place_mask_ = 0;  // the low `shift_` bits
+  double place_scale_ = 1.0;      // 2^(mantissa bits)
+  double floor_sq_m2_ = 0.0;      // s_0 [m²]: smaller s are raised to it
+  double cap_sq_m2_ = 0.0;        // lower edge of the last bin [m²]: larger s are clamped to it
   bool non_increasing_ = true;
-  std::vector<Sample> samples_;  // i = 0..intervals − 1
+  std::vector<Sample> samples_;   // one per bin; the last bin's step is 0
+  static constexpr int kBinades = 88;
 
   // The envelope of box_bounds: bins of w = H² + ρ² [m²] from w_0, the power of two at or below H², to
   // w_0·2^envelope_binades, each 2^−envelope_mantissa_bits of its binade wide, so that a bin's index is
   // the bits of w less those of w_0, shifted right (positive doubles order as their bits).
-  // envelope_[i] = P_r at bin i's lower edge (lerp of H/sqrt(w)·N there, the expression of at_sq);
+  // envelope_[i] = P_r at bin i's lower edge (at_sq's lerp there);
   // envelope_[bins] = 0 (beyond the last bin).
   static constexpr int envelope_mantissa_bits = 10;
   static constexpr int envelope_binades = 40;
