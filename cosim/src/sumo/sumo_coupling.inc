@@ -33,6 +33,7 @@
 #include <exception>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -122,22 +123,19 @@ class SumoCoupling : public PersonSource {
     call("predicting persons from their plans", [&] {
       const auto n = static_cast<Eigen::Index>(ids.size());
       predicted_m.resize(2, n);
-      ++prediction_round_;
+      // Each person's plan by its index in `ids`, kept in step with them (no look-up per person).
+      if (ids != plan_ids_) align_plans(ids);
       const double now_s = sumo_api::Simulation::getTime();
       for (Eigen::Index i = 0; i < n; ++i) {
         const std::string& id = ids[static_cast<std::size_t>(i)];
         const Eigen::Vector2d x = positions_m.col(i);
-        PersonPlan& plan = plans_[id];
-        plan.round = prediction_round_;
+        PersonPlan& plan = plans_[static_cast<std::size_t>(i)];
         // A new stage (SUMO counts the stages left) means a new walk, a wait, or neither: read it once.
         const int remaining = sumo_api::Person::getRemainingStages(id);
         if (!plan.read || plan.remaining_stages != remaining) read_plan(id, remaining, now_s, x, plan);
         predicted_m.col(i) = plan.walking ? predict_walking(id, x, now_s, horizon_s, plan)
                                           : predict_waiting(x, now_s, horizon_s, plan);
       }
-      // Forget the plans of persons that left (the cache stays the size of the crowd).
-      if (plans_.size() > ids.size())
-        std::erase_if(plans_, [&](const auto& entry) { return entry.second.round != prediction_round_; });
     });
     return true;
   }
@@ -215,6 +213,21 @@ class SumoCoupling : public PersonSource {
     }
   }
 
+  // Reorders plans_ to `ids`: a person of the last call keeps its plan, a new one starts unread, and the
+  // plans of persons that left are forgotten (the cache stays the size of the crowd).
+  void align_plans(const std::vector<std::string>& ids) {
+    std::unordered_map<std::string_view, std::size_t> index_of;
+    index_of.reserve(plan_ids_.size());
+    for (std::size_t k = 0; k < plan_ids_.size(); ++k) index_of.emplace(plan_ids_[k], k);
+    std::vector<PersonPlan> aligned(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const auto found = index_of.find(ids[i]);
+      if (found != index_of.end()) aligned[i] = std::move(plans_[found->second]);
+    }
+    plans_.swap(aligned);
+    plan_ids_ = ids;
+  }
+
   // predict_persons(): each person's current stage, read when it changes. A walk is a path (walk_path.h);
   // a wait of known duration followed by a walk keeps that walk's path, to walk on when the wait ends.
   struct PersonPlan {
@@ -227,7 +240,6 @@ class SumoCoupling : public PersonSource {
     double time_s = 0.0;      // … and when [s]
     bool has_speed = false;
     double speed_mps = 0.0;   // the walking speed, smoothed progress along its walks [m/s]
-    long round = 0;           // the last prediction round that saw the person
   };
   static constexpr double kBackWindowM = 2.0;     // a located person is searched from 2 m behind …
   static constexpr double kAheadWindowM = 25.0;   // … to 25 m ahead of where it was last located
@@ -317,10 +329,10 @@ class SumoCoupling : public PersonSource {
 
   Reading reading_;
   double step_length_s_ = 0.0;
-  std::unordered_map<std::string, PersonPlan> plans_;
+  std::vector<PersonPlan> plans_;        // predict_persons: one per id of its last call, in that order …
+  std::vector<std::string> plan_ids_;   // … and those ids
   std::unordered_map<std::string, LaneShape> lane_shapes_;
   JunctionCrossing crossing_ = JunctionCrossing::straight;
-  long prediction_round_ = 0;
   std::vector<std::string> in_simulation_;  // Reading::departed: the persons in the simulation, id order
   std::vector<std::string> merged_;
 };
