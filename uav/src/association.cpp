@@ -1,5 +1,6 @@
 #include "uav/association.h"
 
+#include "bin_layout.h"
 #include "nearest_candidates.h"
 #include "parallel.h"
 #include "uav/spatial_grid.h"
@@ -82,7 +83,8 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     // next[c]: the list index from which to look for a UAV with room at or after c (c itself until it is
     // seen full). A UAV that fills stays full, so a scan skips every full UAV once per bin, not once per
     // user (a disjoint-set "next" with path compression): the UAVs nearest a bin fill first.
-    std::vector<std::size_t> next;
+    // next_regular: the same for regular users, who also skip every UAV off channel 0 (once per bin).
+    std::vector<std::size_t> next, next_regular;
   };
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (int k : left_out) {
@@ -92,23 +94,19 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     y1 = std::max(y1, users.positions_m(1, k));
   }
   // Left-out users are within range of a UAV, so finite; their bins grow while too many.
-  double side = std::max(range_m / 4.0, 1.0);
-  const auto bins_along = [](double extent, double s) { return std::floor(extent / s) + 1.0; };
-  const double max_bins = 4.0 * static_cast<double>(left_out.size()) + 64.0;
-  while (bins_along(x1 - x0, side) * bins_along(y1 - y0, side) > max_bins) side *= 2.0;
-  const int nx = static_cast<int>(bins_along(x1 - x0, side));
-  const int ny = static_cast<int>(bins_along(y1 - y0, side));
-  std::vector<int> bin_of_cell(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -1);
+  const detail::BinLayout layout(x0, y0, x1, y1, static_cast<int>(left_out.size()), std::max(range_m / 4.0, 1.0));
+  const double side = layout.side_m();
+  std::vector<int> bin_of_cell(layout.bins(), -1);
   std::vector<Bin> bins;
   const auto bin_of = [&](double x, double y) -> Bin& {
-    const auto bx = static_cast<int>(std::clamp(std::floor((x - x0) / side), 0.0, nx - 1.0));
-    const auto by = static_cast<int>(std::clamp(std::floor((y - y0) / side), 0.0, ny - 1.0));
-    int& b = bin_of_cell[static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(bx)];
+    const int bx = layout.column(x);
+    const int by = layout.row(y);
+    int& b = bin_of_cell[layout.bin(bx, by)];
     if (b >= 0) return bins[static_cast<std::size_t>(b)];
     b = static_cast<int>(bins.size());
     Bin& bin = bins.emplace_back();
     // The square, widened by a hair against the rounding of the bin's index.
-    const double lo_x = x0 + bx * side, lo_y = y0 + by * side;
+    const double lo_x = layout.lo_x_m(bx), lo_y = layout.lo_y_m(by);
     const double pad_m = 1e-9 * (side + std::abs(lo_x) + std::abs(lo_y)) + 1e-9;
     bin.center_x_m = lo_x + 0.5 * side;
     bin.center_y_m = lo_y + 0.5 * side;
@@ -126,6 +124,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     });
     bin.next.resize(bin.list.size() + 1);
     for (std::size_t c = 0; c <= bin.list.size(); ++c) bin.next[c] = c;
+    bin.next_regular = bin.next;
     return bin;
   };
   auto rooms = static_cast<int>(index.size());
@@ -135,22 +134,25 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     const bool premium = users.classes[u] == UserClass::premium;
     const double x = users.positions_m(0, k), y = users.positions_m(1, k);
     Bin& bin = bin_of(x, y);
-    // The first index ≥ c of a UAV with room (the list's end if none), compressing the path walked.
+    // The first index ≥ c of a UAV with room that may serve this user (the list's end if none),
+    // compressing the path walked.
+    std::vector<std::size_t>& next = premium ? bin.next : bin.next_regular;
     const auto with_room = [&](std::size_t c) {
       std::size_t at = c;
       while (at < bin.list.size()) {
-        if (bin.next[at] != at) {
-          at = bin.next[at];
-        } else if (out.served[static_cast<std::size_t>(bin.list[at].uav)] >= capacity) {
-          bin.next[at] = at + 1;
+        if (next[at] != at) {
+          at = next[at];
+        } else if (out.served[static_cast<std::size_t>(bin.list[at].uav)] >= capacity ||
+                   !(premium || bin.list[at].default_channel)) {
+          next[at] = at + 1;
           ++at;
         } else {
           break;
         }
       }
       while (c < at) {
-        const std::size_t following = bin.next[c];
-        bin.next[c] = at;
+        const std::size_t following = next[c];
+        next[c] = at;
         c = following;
       }
       return at;
@@ -163,8 +165,9 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     for (std::size_t at = with_room(0); at < bin.list.size(); at = with_room(at + 1)) {
       const Candidate& c = bin.list[at];
       const double lower_m = c.center_m - bin.half_diagonal_m - margin_m * (1.0 + c.center_m);
+      // Later candidates are farther from the centre, so their bounds are no lower: stopping at the next
+      // one this user may take (with_room skipped the others) is stopping where a scan of all would.
       if (lower_m > 0.0 && lower_m * lower_m > best_sq) break;
-      if (!(premium || c.default_channel)) continue;  // with_room skipped the full ones
       // The expression of SpatialGrid::nearest, whose answer this is.
       const double dx = c.x_m - x;
       const double dy = c.y_m - y;

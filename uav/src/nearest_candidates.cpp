@@ -2,6 +2,8 @@
 
 #include "nearest_candidates.h"
 
+#include "bin_layout.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -35,36 +37,20 @@ void NearestCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::vect
   if (members == 0) return;
   // About half the points' cell side (itself about twice their mean spacing): a list then holds ~10
   // points at a swarm's own density, and the bins stay few where the crowd is dense.
-  double side = std::max(0.5 * points.cell_m(), 1e-3);
-  const double extent_x = x1 - x0, extent_y = y1 - y0;
-  const auto bins_along = [](double extent, double s) { return std::floor(extent / s) + 1.0; };
-  const double max_bins = 4.0 * members + 64.0;
-  int nx = 1, ny = 1;
-  if (std::isfinite(extent_x) && std::isfinite(extent_y)) {
-    while (bins_along(extent_x, side) * bins_along(extent_y, side) > max_bins) side *= 2.0;
-    nx = static_cast<int>(bins_along(extent_x, side));
-    ny = static_cast<int>(bins_along(extent_y, side));
-  } else {
-    // Users spread to the edge of the doubles: one bin; its list (every point) is the plain scan.
-    side = std::numeric_limits<double>::infinity();
-  }
-  list_of_bin_.assign(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny), -1);
-  const auto bin_index = [&](double v, double origin, int count) {
-    const double f = std::floor((v - origin) / side);  // NaN only with one bin (side = inf)
-    return f >= 1.0 ? static_cast<int>(std::min(f, count - 1.0)) : 0;
-  };
+  const BinLayout layout(x0, y0, x1, y1, members, std::max(0.5 * points.cell_m(), 1e-3));
+  list_of_bin_.assign(layout.bins(), -1);
   list_start_.push_back(0);
   for (int k = 0; k < n; ++k) {
     const double x = user_at_m(0, k), y = user_at_m(1, k);
     if (!member[static_cast<std::size_t>(k)] || !std::isfinite(x) || !std::isfinite(y)) continue;
-    const int bx = bin_index(x, x0, nx);
-    const int by = bin_index(y, y0, ny);
-    int& list = list_of_bin_[static_cast<std::size_t>(by) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(bx)];
+    const int bx = layout.column(x);
+    const int by = layout.row(y);
+    int& list = list_of_bin_[layout.bin(bx, by)];
     if (list < 0) {
       list = static_cast<int>(list_start_.size()) - 1;
       // The square is the bin's, widened to hold its users whatever the rounding of bin_index (a user
       // clamped into the last bin, or on an edge).
-      list_square(x0 + bx * side, y0 + by * side, side, points);
+      list_square(layout.lo_x_m(bx), layout.lo_y_m(by), layout.side_m(), points);
       list_start_.push_back(static_cast<int>(id_.size()));
       longest_ = std::max(longest_, static_cast<std::size_t>(list_start_.back() - list_start_[list_start_.size() - 2]));
     }

@@ -2,6 +2,8 @@
 
 #include "repulsion_candidates.h"
 
+#include "../bin_layout.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -27,33 +29,23 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
   }
   if (pushing == 0) return;
   // About range / 8: a bin's list then covers (2r + r/8)² against a user's πr², and the lists stay few.
-  double side = std::max(range_m / 8.0, 1.0);
-  const auto bins_along = [&](double extent, double s) { return static_cast<std::int64_t>(std::floor(extent / s)) + 1; };
-  const std::int64_t max_bins = 4 * static_cast<std::int64_t>(pushing) + 64;
-  while (bins_along(x1 - x0, side) * bins_along(y1 - y0, side) > max_bins) side *= 2.0;
-  x0_m_ = x0;
-  y0_m_ = y0;
-  side_m_ = side;
-  nx_ = static_cast<int>(bins_along(x1 - x0, side));
-  ny_ = static_cast<int>(bins_along(y1 - y0, side));
-  list_of_bin_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_), -1);
-  const auto bin_index = [&](double v, double origin, int count) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / side)), 0, count - 1);
-  };
+  const BinLayout layout(x0, y0, x1, y1, pushing, std::max(range_m / 8.0, 1.0));
+  const double side = layout.side_m();
+  list_of_bin_.assign(layout.bins(), -1);
   // Whether an alive UAV can be within range of a point of the square: its distance to the square, with
   // a margin far above the rounding of the per-pair test ‖z‖² ≤ r² (so that no UAV in range is missed).
   const double reach_m = range_m * (1.0 + 1e-9) + 1e-9;
   const double half_diagonal_m = side * std::sqrt(0.5);
   for (int k = 0; k < n; ++k) {
     if (!pushes[static_cast<std::size_t>(k)]) continue;
-    const int bx = bin_index(user_at_m(0, k), x0, nx_);
-    const int by = bin_index(user_at_m(1, k), y0, ny_);
-    const std::size_t bin = static_cast<std::size_t>(by) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(bx);
+    const int bx = layout.column(user_at_m(0, k));
+    const int by = layout.row(user_at_m(1, k));
+    const std::size_t bin = layout.bin(bx, by);
     if (list_of_bin_[bin] < 0) {
       list_of_bin_[bin] = static_cast<int>(lists_.size());
       CandidateList& list = lists_.emplace_back();
-      const double lo_x = x0 + bx * side, hi_x = lo_x + side;
-      const double lo_y = y0 + by * side, hi_y = lo_y + side;
+      const double lo_x = layout.lo_x_m(bx), hi_x = lo_x + side;
+      const double lo_y = layout.lo_y_m(by), hi_y = lo_y + side;
       std::vector<int> found;
       alive_grid.for_each_near(lo_x + 0.5 * side, lo_y + 0.5 * side, reach_m + half_diagonal_m, [&](int slot) {
         const int i = alive_grid.ids()[static_cast<std::size_t>(slot)];

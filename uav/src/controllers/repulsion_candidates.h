@@ -45,8 +45,6 @@ class RepulsionCandidates {
   [[nodiscard]] std::size_t longest() const { return longest_; }
 
  private:
-  double x0_m_ = 0.0, y0_m_ = 0.0, side_m_ = 1.0;
-  int nx_ = 0, ny_ = 0;
   std::vector<int> bin_of_user_;  // -1: not pushing
   std::vector<int> list_of_bin_;  // -1: no pushing user there
   std::vector<CandidateList> lists_;
