@@ -83,8 +83,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     // next[c]: the list index from which to look for a UAV with room at or after c (c itself until it is
     // seen full). A UAV that fills stays full, so a scan skips every full UAV once per bin, not once per
     // user (a disjoint-set "next" with path compression): the UAVs nearest a bin fill first.
-    // next_regular: the same for regular users, who also skip every UAV off channel 0 (once per bin).
-    std::vector<std::size_t> next, next_regular;
+    std::vector<std::size_t> next;
   };
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   for (int k : left_out) {
@@ -124,7 +123,6 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     });
     bin.next.resize(bin.list.size() + 1);
     for (std::size_t c = 0; c <= bin.list.size(); ++c) bin.next[c] = c;
-    bin.next_regular = bin.next;
     return bin;
   };
   auto rooms = static_cast<int>(index.size());
@@ -134,25 +132,22 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     const bool premium = users.classes[u] == UserClass::premium;
     const double x = users.positions_m(0, k), y = users.positions_m(1, k);
     Bin& bin = bin_of(x, y);
-    // The first index ≥ c of a UAV with room that may serve this user (the list's end if none),
-    // compressing the path walked.
-    std::vector<std::size_t>& next = premium ? bin.next : bin.next_regular;
+    // The first index ≥ c of a UAV with room (the list's end if none), compressing the path walked.
     const auto with_room = [&](std::size_t c) {
       std::size_t at = c;
       while (at < bin.list.size()) {
-        if (next[at] != at) {
-          at = next[at];
-        } else if (out.served[static_cast<std::size_t>(bin.list[at].uav)] >= capacity ||
-                   !(premium || bin.list[at].default_channel)) {
-          next[at] = at + 1;
+        if (bin.next[at] != at) {
+          at = bin.next[at];
+        } else if (out.served[static_cast<std::size_t>(bin.list[at].uav)] >= capacity) {
+          bin.next[at] = at + 1;
           ++at;
         } else {
           break;
         }
       }
       while (c < at) {
-        const std::size_t following = next[c];
-        next[c] = at;
+        const std::size_t following = bin.next[c];
+        bin.next[c] = at;
         c = following;
       }
       return at;
@@ -165,9 +160,8 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     for (std::size_t at = with_room(0); at < bin.list.size(); at = with_room(at + 1)) {
       const Candidate& c = bin.list[at];
       const double lower_m = c.center_m - bin.half_diagonal_m - margin_m * (1.0 + c.center_m);
-      // Later candidates are farther from the centre, so their bounds are no lower: stopping at the next
-      // one this user may take (with_room skipped the others) is stopping where a scan of all would.
       if (lower_m > 0.0 && lower_m * lower_m > best_sq) break;
+      if (!(premium || c.default_channel)) continue;  // with_room skipped the full ones
       // The expression of SpatialGrid::nearest, whose answer this is.
       const double dx = c.x_m - x;
       const double dy = c.y_m - y;
