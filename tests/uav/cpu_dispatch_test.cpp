@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -95,6 +96,21 @@ TEST(ReceivedPowerKernels, SumAtOfEveryBuildIsTheInOrderSumOfAtSqBitForBit) {
         EXPECT_EQ(bits(power.sum_at(t.xs.data(), t.ys.data(), t.xs.size(), r.x(), r.y())), bits(expected));
       }
     }
+  }
+}
+
+TEST(ReceivedPowerKernels, ANonFiniteDistanceReadsInsideTheTableInEveryBuild) {
+  // A NaN coordinate (API misuse) must not index outside the table: it reads the first sample, as at_sq
+  // does; an infinite one reads the last. (Under AddressSanitizer an outside read would be reported.)
+  const ReceivedPowerTable power(RadioParams{}, 100.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(bits(power.at_sq(nan)), bits(power.at_sq(0.0)));
+  EXPECT_EQ(bits(power.at_sq(inf)), bits(power.at_sq(1e300)));
+  const std::vector<double> xs{nan, 1.0, inf, 2.0, 3.0}, ys{0.0, nan, 0.0, 0.0, -inf};
+  for (const Isa isa : builds_this_cpu_runs()) {
+    const double got = ReceivedPowerKernels::sum_at(isa, power, xs.data(), ys.data(), xs.size(), 0.0, 0.0);
+    const double expected = (((power.at_sq(0.0) + power.at_sq(0.0)) + power.at_sq(inf)) + power.at_sq(4.0)) + power.at_sq(inf);
+    EXPECT_EQ(bits(got), bits(expected)) << "isa " << static_cast<int>(isa);
   }
 }
 

@@ -104,7 +104,7 @@ ReceivedPowerTable::ReceivedPowerTable(const RadioParams& radio, double altitude
   // Bins over s = d² from s_0, the power of two at or below H²·2^−48 (d_0 ≤ 2^−24·H), so that every bin
   // lies inside one binade, where s is linear in its bits. Why d² and not H² + d²: P_r bends as
   // sqrt(s) = d directly below the UAV (the elevation angle is 90° − d/H), which bins of H² + d² could not
-  // follow (2.5 % off within a few metres in a dense-urban environment); bins in d² shrink with d.
+  // follow (2.5 % off within 0.03·H in a dense-urban environment); bins in d² shrink with d.
   place_mask_ = (std::uint64_t{1} << shift_) - 1;
   double s0 = std::exp2(std::floor(std::log2(altitude_sq_m2_)) - 48.0);
   if (s0 > std::ldexp(altitude_sq_m2_, -48)) s0 *= 0.5;  // log2 rounded up to an integer

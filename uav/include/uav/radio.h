@@ -102,14 +102,15 @@ struct LinkBudget {
 /// there, beyond 2^20·H its value there.
 class ReceivedPowerTable {
  public:
-  /// Tabulates P_r for `radio` at `altitude_m` [m], 2^`mantissa_bits` samples per binade of w,
-  /// `mantissa_bits` in [4, 16]. Throws std::invalid_argument naming radio.interference_tolerance when
+  /// Tabulates P_r for `radio` at `altitude_m` [m], 2^`mantissa_bits` samples per binade of s = d²,
+  /// `mantissa_bits` in [4, 16] (the default's error is the one stated above). Throws std::invalid_argument naming radio.interference_tolerance when
   /// that is on (> 0) and the table is not non_increasing_in_distance(): its error bound would not hold.
   ReceivedPowerTable(const RadioParams& radio, double altitude_m, int mantissa_bits = 10);
 
   /// P_r [mW] at squared horizontal distance `horizontal_sq_m2` [m²] (≥ 0).
   [[nodiscard]] double at_sq(double horizontal_sq_m2) const {
-    return lerp(std::min(std::max(horizontal_sq_m2, floor_sq_m2_), cap_sq_m2_));
+    // In this order a NaN becomes s_0 (a NaN argument is never returned), so no input reads outside the table.
+    return lerp(std::min(cap_sq_m2_, std::max(floor_sq_m2_, horizontal_sq_m2)));
   }
 
   /// Σ_j P_r [mW] from the `count` transmitters at (`xs[j]`, `ys[j]`) [m] to a receiver at (x, y) [m],
