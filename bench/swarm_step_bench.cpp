@@ -135,6 +135,16 @@ void BM_InterferenceSumPerPair(benchmark::State& bench) {
 }
 BENCHMARK(BM_InterferenceSumPerPair)->Arg(240)->Arg(800);
 
+// Building the received-power table (once per run, in the Swarm's constructor): its start-up cost.
+void BM_ReceivedPowerTableBuild(benchmark::State& bench) {
+  const uav::RadioParams radio;
+  for (auto _ : bench) {
+    const uav::ReceivedPowerTable power(radio, 100.0);
+    benchmark::DoNotOptimize(power.at_sq(1.0));
+  }
+}
+BENCHMARK(BM_ReceivedPowerTableBuild)->Unit(benchmark::kMillisecond);
+
 // The rates stage alone (compute_rates) on the scene as made, exact (tolerance 0) or approximate
 // (radio.interference_tolerance = tolerance‰, approximate_interference.h, default tuning), one thread:
 // the stage without the controller's moves, so that the exact and approximate sums see the same users.
