@@ -84,7 +84,7 @@ double ReceivedPowerKernels::sum_at_body(const ReceivedPowerTable& table, const 
     for (std::size_t j = 0; j < len; ++j) {
       const double dx = bx[j] - x;
       const double dy = by[j] - y;
-      const double sq = std::min(cap, std::max(floor, dx * dx + dy * dy));  // at_sq's clamp
+      const double sq = ReceivedPowerTable::clamp_sq(dx * dx + dy * dy, floor, cap);
       const std::uint64_t offset = std::bit_cast<std::uint64_t>(sq) - base;
       bin[j] = offset >> shift;
       place[j] = (std::bit_cast<double>((offset & mask) | one) - 1.0) * scale;

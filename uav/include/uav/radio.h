@@ -109,8 +109,7 @@ class ReceivedPowerTable {
 
   /// P_r [mW] at squared horizontal distance `horizontal_sq_m2` [m²] (≥ 0).
   [[nodiscard]] double at_sq(double horizontal_sq_m2) const {
-    // In this order a NaN becomes s_0 (a NaN argument is never returned), so no input reads outside the table.
-    return lerp(std::min(cap_sq_m2_, std::max(floor_sq_m2_, horizontal_sq_m2)));
+    return lerp(clamp_sq(horizontal_sq_m2, floor_sq_m2_, cap_sq_m2_));
   }
 
   /// Σ_j P_r [mW] from the `count` transmitters at (`xs[j]`, `ys[j]`) [m] to a receiver at (x, y) [m],
@@ -148,6 +147,12 @@ class ReceivedPowerTable {
   // place in the bin, both from the bits of s less those of s_0 (positive doubles order as their bits;
   // s_0 is a power of two, so the difference's low bits are s's own, linear in s within a binade).
   // t = (those low `shift_` bits)·2^−shift_, exactly: the bits under 1.0's exponent, less 1, times 2^b.
+  // s clamped into [floor, cap] = [s_0, cap_sq_m2_] (at_sq's and sum_at's, which passes them as locals its
+  // loop keeps in registers). In this order a NaN becomes s_0 (a NaN argument is never returned), so no
+  // input reads outside the table.
+  [[nodiscard]] static double clamp_sq(double s, double floor, double cap) {
+    return std::min(cap, std::max(floor, s));
+  }
   [[nodiscard]] double lerp(double s) const {
     const std::uint64_t offset = std::bit_cast<std::uint64_t>(s) - base_bits_;
     const std::uint64_t i = offset >> shift_;
