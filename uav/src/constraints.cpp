@@ -2,6 +2,7 @@
 
 #include "uav/spatial_grid.h"
 
+#include "braking_bounds.h"
 #include "check.h"
 
 #include <algorithm>
@@ -25,6 +26,11 @@ void ConstraintParams::validate() const {
 }
 
 namespace {
+
+using detail::braking_length_m;
+using detail::clearance_surely_at_least;
+using detail::clearance_surely_at_least_along_z;
+using detail::span_surely_at_most;
 
 // Below this a pair counts as at the floor (a check's rounding, not a violation) [m].
 constexpr double kTolerance_m = 1e-9;
@@ -69,12 +75,18 @@ struct Witness {
   Eigen::Vector2d direction = Eigen::Vector2d(1.0, 0.0);
 };
 
-// Closest point of the segment [a, b] to the origin: its parameter t ∈ [0, 1].
+// Closest point of the segment [a, b] to the origin: its parameter t ∈ [0, 1], clamp(−a·d / ‖d‖², 0, 1)
+// with d = b − a. The quotient is only computed where the clamp may keep it: a numerator below
+// −‖d‖²·2^−1000 gives a quotient below zero that is no −0.0 (it cannot underflow), clamped to +0.0, and
+// one above ‖d‖² a quotient ≥ 1, clamped to 1; so skipping the division there returns the same bits.
 double closest_on_segment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d d = b - a;
   const double len_sq = d.squaredNorm();
   if (len_sq == 0.0) return 0.0;
-  return std::clamp(-a.dot(d) / len_sq, 0.0, 1.0);
+  const double numerator = -a.dot(d);
+  if (numerator < -len_sq * 0x1p-1000) return 0.0;
+  if (numerator > len_sq) return 1.0;
+  return std::clamp(numerator / len_sq, 0.0, 1.0);
 }
 
 Witness clearance_witness(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, const Eigen::Vector2d& e_j) {
@@ -85,14 +97,20 @@ Witness clearance_witness(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, 
   constexpr std::array<Edge, 4> edges{{{0, 1, 0, 0, 1, 0}, {2, 3, 0, 1, 1, 0}, {0, 2, 0, 0, 0, 1}, {1, 3, 1, 0, 0, 1}}};
   Witness best;
   best.value_m = std::numeric_limits<double>::infinity();
+  // The squared norm whose square root is best.value_m: an edge whose squared norm is not below it has
+  // a norm not below best.value_m (the square root is monotone), so it needs no square root.
+  double best_sq = best.value_m;
   Eigen::Vector2d best_point = z;
   for (const Edge& edge : edges) {
     const Eigen::Vector2d& a = corner[static_cast<std::size_t>(edge.from)];
     const Eigen::Vector2d& b = corner[static_cast<std::size_t>(edge.to)];
     const double t = closest_on_segment(a, b);
     const Eigen::Vector2d point = a + t * (b - a);
-    const double dist = point.norm();
+    const double sq = point.squaredNorm();
+    if (!(sq < best_sq)) continue;
+    const double dist = std::sqrt(sq);  // point.norm(), as Eigen computes it
     if (dist < best.value_m) {
+      best_sq = sq;
       best.value_m = dist;
       best.alpha = edge.a0 + t * edge.da;
       best.beta = edge.b0 + t * edge.db;
@@ -121,11 +139,15 @@ Witness clearance_witness(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, 
 Witness span_witness(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, const Eigen::Vector2d& e_j) {
   Witness best;
   best.value_m = -1.0;
+  double best_sq = -1.0;  // as in clearance_witness: a corner whose squared norm is not above it is no farther
   for (int a = 0; a <= 1; ++a)
     for (int b = 0; b <= 1; ++b) {
       const Eigen::Vector2d corner = z + static_cast<double>(a) * e_i - static_cast<double>(b) * e_j;
-      const double dist = corner.norm();
+      const double sq = corner.squaredNorm();
+      if (!(sq > best_sq)) continue;
+      const double dist = std::sqrt(sq);
       if (dist > best.value_m) {
+        best_sq = sq;
         best.value_m = dist;
         best.alpha = a;
         best.beta = b;
@@ -151,33 +173,6 @@ double braking_span_m(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, cons
 
 ConstraintFilter::ConstraintFilter(ConstraintParams params) : params_(params) { params_.validate(); }
 
-namespace {
-// Cheap bounds that decide most pairs without their witness, with the decision the witness would give.
-// The braking parallelogram's points are z + α·e_i − β·e_j, α, β ∈ [0, 1], and ‖e‖ = ‖v‖²/(2a), so
-// ‖z‖ − ‖e_i‖ − ‖e_j‖ ≤ clearance and span ≤ ‖z‖ + ‖e_i‖ + ‖e_j‖ (the triangle inequality). A pair is
-// decided by a bound only when it clears the threshold by a margin far above the rounding of either
-// computation, so every output is bit-identical to testing every witness. Why: in a dense swarm most
-// pairs within reach are far from their bound, and the witness (four segment distances) dominated the
-// filter's cost at 300 UAVs.
-double margin_m(double scale_m) { return 1e-9 * scale_m + 1e-12; }
-
-// True when the clearance of (z, e_i, e_j) is surely ≥ `threshold_m`.
-bool clearance_surely_at_least(const Eigen::Vector2d& z, double ei_m, double ej_m, double threshold_m) {
-  const double need_m = threshold_m + ei_m + ej_m;
-  if (need_m <= 0.0) return false;  // never decided by the bound where the threshold is ≤ 0
-  const double with_margin_m = need_m + margin_m(need_m);
-  return z.squaredNorm() > with_margin_m * with_margin_m;
-}
-
-// True when the span of (z, e_i, e_j) is surely ≤ `threshold_m`.
-bool span_surely_at_most(const Eigen::Vector2d& z, double ei_m, double ej_m, double threshold_m) {
-  const double room_m = threshold_m - ei_m - ej_m - margin_m(threshold_m + ei_m + ej_m);
-  return room_m > 0.0 && z.squaredNorm() < room_m * room_m;
-}
-
-// ‖e‖ for the braking vector of velocity v: ‖v‖²/(2a).
-double braking_length_m(const Eigen::Vector2d& v, double a) { return v.squaredNorm() / (2.0 * a); }
-}  // namespace
 
 // Pairs in the order of their UAVs' positions (rank: place in order_), first UAV then second: the order
 // every pass visits them in, independent of the UAVs' indices.
@@ -314,6 +309,14 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
   const double h = step_s;
   const double a = limits.max_accel_mps2;
   std::vector<std::uint8_t> active_sep(separation_.size(), 0), active_link(links_.size(), 0);
+  // Each UAV's braking length and vector at its velocity being corrected, kept in step with it: every
+  // pair visit reads them, and a UAV's velocity changes only where a constraint corrects it (the same
+  // functions of the same velocity, so the same bits as computing them at each visit).
+  const auto refresh = [&](int i) {
+    braking_length_[static_cast<std::size_t>(i)] = braking_length_m(velocity_.col(i), a);
+    braking_vector_.col(i) = braking_vector_m(velocity_.col(i), a);
+  };
+  for (int i : order_) refresh(i);
   // One constraint's Gauss–Newton step on the two next velocities along the bound's gradient, then the
   // integrator's limits. `sign` +1: raise a floor (separation); −1: lower a ceiling (link).
   auto correct = [&](const Pair& pair, const Witness& w, double excess_m, double sign) {
@@ -326,6 +329,8 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
     const double step = sign * excess_m / norm_sq;
     velocity_.col(i) = reachable(state.velocities_mps.col(i), Eigen::Vector2d(vi + step * gi), h, limits);
     velocity_.col(j) = reachable(state.velocities_mps.col(j), Eigen::Vector2d(vj + step * gj), h, limits);
+    refresh(i);
+    refresh(j);
     changed_[static_cast<std::size_t>(i)] = 1;
     changed_[static_cast<std::size_t>(j)] = 1;
   };
@@ -336,10 +341,13 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
       const int i = pair.first, j = pair.second;
       const Eigen::Vector2d z = state.positions_m.col(i) + h * velocity_.col(i) -
                                 (state.positions_m.col(j) + h * velocity_.col(j));
-      if (clearance_surely_at_least(z, braking_length_m(velocity_.col(i), a), braking_length_m(velocity_.col(j), a),
-                                    pair.target_m))
+      const double ei_m = braking_length_[static_cast<std::size_t>(i)];
+      const double ej_m = braking_length_[static_cast<std::size_t>(j)];
+      if (clearance_surely_at_least(z, ei_m, ej_m, pair.target_m) ||
+          clearance_surely_at_least_along_z(z, braking_vector_.col(i), braking_vector_.col(j), ei_m, ej_m,
+                                            pair.target_m))
         continue;
-      const Witness w = clearance_witness(z, braking_vector_m(velocity_.col(i), a), braking_vector_m(velocity_.col(j), a));
+      const Witness w = clearance_witness(z, braking_vector_.col(i), braking_vector_.col(j));
       if (w.value_m >= pair.target_m) continue;
       correct(pair, w, pair.target_m - w.value_m, 1.0);
       active_sep[k] = 1;
@@ -350,10 +358,10 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
       const int i = pair.first, j = pair.second;
       const Eigen::Vector2d z = state.positions_m.col(i) + h * velocity_.col(i) -
                                 (state.positions_m.col(j) + h * velocity_.col(j));
-      if (span_surely_at_most(z, braking_length_m(velocity_.col(i), a), braking_length_m(velocity_.col(j), a),
-                              pair.target_m))
+      if (span_surely_at_most(z, braking_length_[static_cast<std::size_t>(i)],
+                              braking_length_[static_cast<std::size_t>(j)], pair.target_m))
         continue;
-      const Witness w = span_witness(z, braking_vector_m(velocity_.col(i), a), braking_vector_m(velocity_.col(j), a));
+      const Witness w = span_witness(z, braking_vector_.col(i), braking_vector_.col(j));
       if (w.value_m <= pair.target_m) continue;
       correct(pair, w, w.value_m - pair.target_m, -1.0);
       active_link[k] = 1;
@@ -401,22 +409,29 @@ void ConstraintFilter::fall_back_to_braking(const SwarmState& state, const Eigen
       blend[static_cast<std::size_t>(pair.second)] = 1;
       any = true;
     };
+    // Each UAV's braking length and vector at its next velocity, once per round (project()'s reason).
+    for (int i : order_) {
+      braking_length_[static_cast<std::size_t>(i)] = braking_length_m(next_v.col(i), a);
+      braking_vector_.col(i) = braking_vector_m(next_v.col(i), a);
+    }
     for (const Pair& pair : separation_) {
       const Eigen::Vector2d z = next_q.col(pair.first) - next_q.col(pair.second);
-      if (clearance_surely_at_least(z, braking_length_m(next_v.col(pair.first), a),
-                                    braking_length_m(next_v.col(pair.second), a), pair.bound_m - kTolerance_m))
+      const double ei_m = braking_length_[static_cast<std::size_t>(pair.first)];
+      const double ej_m = braking_length_[static_cast<std::size_t>(pair.second)];
+      const double floor_m = pair.bound_m - kTolerance_m;
+      if (clearance_surely_at_least(z, ei_m, ej_m, floor_m) ||
+          clearance_surely_at_least_along_z(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second), ei_m,
+                                            ej_m, floor_m))
         continue;
-      const double c = braking_clearance_m(z, braking_vector_m(next_v.col(pair.first), a),
-                                           braking_vector_m(next_v.col(pair.second), a));
-      if (c < pair.bound_m - kTolerance_m) mark(pair);
+      const double c = braking_clearance_m(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second));
+      if (c < floor_m) mark(pair);
     }
     for (const Pair& pair : links_) {
       const Eigen::Vector2d z = next_q.col(pair.first) - next_q.col(pair.second);
-      if (span_surely_at_most(z, braking_length_m(next_v.col(pair.first), a),
-                              braking_length_m(next_v.col(pair.second), a), pair.bound_m + kTolerance_m))
+      if (span_surely_at_most(z, braking_length_[static_cast<std::size_t>(pair.first)],
+                              braking_length_[static_cast<std::size_t>(pair.second)], pair.bound_m + kTolerance_m))
         continue;
-      const double s = braking_span_m(z, braking_vector_m(next_v.col(pair.first), a),
-                                      braking_vector_m(next_v.col(pair.second), a));
+      const double s = braking_span_m(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second));
       if (s > pair.bound_m + kTolerance_m) mark(pair);
     }
     if (!any) break;
@@ -441,6 +456,8 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
   if (separation_.empty() && links_.empty()) return;
   velocity_.setZero(2, m);
   changed_.assign(static_cast<std::size_t>(m), 0);
+  braking_length_.resize(static_cast<std::size_t>(m));  // project()'s and fall_back_to_braking()'s
+  braking_vector_.resize(2, m);
   for (int i : order_)
     velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);
   project(state, step_s, limits);

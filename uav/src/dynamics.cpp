@@ -9,11 +9,6 @@ void DynamicsParams::validate() const {
   detail::check_range("uav.max_accel_mps2", max_accel_mps2, 0.0, 100.0, true);
 }
 
-Eigen::Vector2d clamp_norm(const Eigen::Vector2d& v, double limit) {
-  const double norm = v.norm();
-  return norm > limit ? Eigen::Vector2d(v * (limit / norm)) : v;
-}
-
 void integrate(const Eigen::Matrix2Xd& controls_mps2, double dt_s, const DynamicsParams& dynamics,
                SwarmState& state) {
   for (int i = 0; i < state.size(); ++i) {

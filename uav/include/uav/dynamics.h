@@ -8,6 +8,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 namespace uav {
 
 /// Limits of the airframe. Defaults: a small multirotor (15 m/s cruise, 5 m/s²), ample for a walking crowd.
@@ -18,8 +20,18 @@ struct DynamicsParams {
   void validate() const;
 };
 
-/// Clamps the norm of a 2-D vector to `limit`.
-[[nodiscard]] Eigen::Vector2d clamp_norm(const Eigen::Vector2d& v, double limit);
+/// Clamps the norm of a 2-D vector to `limit` (≥ 0): v when ‖v‖ ≤ limit, else v·(limit/‖v‖), with
+/// ‖v‖ = Eigen's v.norm(). Inline, and without its square root when ‖v‖² is surely below limit²: the
+/// constraint filter calls it a few million times a step (docs/performance.md). The shortcut returns what
+/// the square root would (below), so the result is the same bits either way.
+[[nodiscard]] inline Eigen::Vector2d clamp_norm(const Eigen::Vector2d& v, double limit) {
+  const double sq = v.squaredNorm();
+  // With limit ≥ 1e-100 (limit² a normal double), fl(fl(limit²)·(1 − 2^−50)) < limit², so sq at most that
+  // has sqrt(sq) < limit, whose correct rounding is ≤ limit: the test below would keep v.
+  if (limit >= 1e-100 && sq <= limit * limit * (1.0 - 0x1p-50)) return v;
+  const double norm = std::sqrt(sq);  // v.norm(), as Eigen computes it
+  return norm > limit ? Eigen::Vector2d(v * (limit / norm)) : v;
+}
 
 /// Integrates every alive UAV over `dt_s` under `controls_mps2` (2 x m). Failed UAVs stay put at rest.
 void integrate(const Eigen::Matrix2Xd& controls_mps2, double dt_s, const DynamicsParams& dynamics,
