@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 #include <cmath>
 
 namespace uav {
@@ -69,6 +72,41 @@ TEST(Metrics, BackhaulSpanIsFeasibleExactlyWhileTheLargestUserGapIsAtMostTwoCove
   }
   EXPECT_TRUE(backhaul_span_feasible(Eigen::Matrix2Xd(2, 0), 0, fleet));
   EXPECT_FALSE(backhaul_span_feasible(Eigen::Matrix2Xd::Zero(2, 1), 0, fleet));
+}
+
+TEST(Metrics, BackhaulSpanIsFeasibleExactlyWhenUsersLinkedWithinTheReachFormOneGroupOnCrowdsInAndOutOfOneReach) {
+  // Against a plain reference: users joined when within T = 2·R_h + (alive − 1)·r of each other, one group
+  // by a search over every pair. Crowds of clusters whose boxes fall within T (the shortcut), just beyond
+  // it, and far beyond, split or chained.
+  const FleetParams fleet;
+  const double coverage_m = std::sqrt(300.0 * 300.0 - 100.0 * 100.0);
+  std::mt19937_64 rng(58);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int feasible = 0, infeasible = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int alive = 1 + trial % 4;
+    const double reach_m = 2 * coverage_m + (alive - 1) * 300.0;
+    const int clusters = 1 + trial % 5;
+    const double spacing_m = reach_m * (0.3 + 1.4 * unit(rng));  // between cluster centres
+    Eigen::Matrix2Xd users(2, 40);
+    for (int k = 0; k < 40; ++k) {
+      const int c = k % clusters;
+      users.col(k) = Eigen::Vector2d(c * spacing_m + 30.0 * unit(rng), (trial % 3 == 0 ? c * 0.5 * spacing_m : 0.0) + 30.0 * unit(rng));
+    }
+    std::vector<int> group(40, 0);
+    group[0] = 1;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (int a = 0; a < 40; ++a)
+        for (int b = 0; b < 40; ++b)
+          if (group[a] && !group[b] && (users.col(a) - users.col(b)).norm() <= reach_m) group[b] = grew = true;
+    }
+    const bool expected = std::count(group.begin(), group.end(), 1) == 40;
+    EXPECT_EQ(backhaul_span_feasible(users, alive, fleet), expected) << "trial " << trial;
+    (expected ? feasible : infeasible) += 1;
+  }
+  EXPECT_GT(feasible, 100);
+  EXPECT_GT(infeasible, 100);
 }
 
 }  // namespace

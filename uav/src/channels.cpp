@@ -73,14 +73,11 @@ void ChannelSwitcher::RateHistory::push_back(double time_s, double rate_mbps) {
 }
 
 void ChannelSwitcher::RateHistory::restart(double now_s) {
-  head = 0;
-  count = 0;
-  sum_mbps = 0.0;
-  time_sum_s = 0.0;
+  // Every field from its member default (one list of them to keep), but the ring's room.
+  std::vector<std::pair<double, double>> room = std::move(ring);
+  *this = RateHistory{};
+  ring = std::move(room);
   first_seen_s = now_s;
-  mean_mbps = 0.0;
-  has_mean = false;
-  seen_update = 0;
 }
 
 void ChannelSwitcher::flag_stalled_per_user(double now_s, const Users& users, const Association& association,

@@ -81,6 +81,17 @@ bool backhaul_span_feasible(const Eigen::Matrix2Xd& user_positions_m, int alive_
   if (alive_uavs <= 0) return false;
   const double r = fleet.comm_range_m, h = fleet.altitude_m;
   const double reach_m = 2.0 * std::sqrt(std::max(0.0, r * r - h * h)) + static_cast<double>(alive_uavs - 1) * r;
+  // A crowd whose bounding box has a diagonal within T is one part (every pair is within T), the answer
+  // the cells below give it: checked first, without allocating, since a fleet's T (the chain of alive
+  // UAVs) is usually far larger than the crowd and this runs at every recorded step.
+  double x0 = user_positions_m(0, 0), x1 = x0, y0 = user_positions_m(1, 0), y1 = y0;
+  for (Eigen::Index k = 1; k < n; ++k) {
+    x0 = std::min(x0, user_positions_m(0, k));
+    x1 = std::max(x1, user_positions_m(0, k));
+    y0 = std::min(y0, user_positions_m(1, k));
+    y1 = std::max(y1, user_positions_m(1, k));
+  }
+  if ((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0) <= reach_m * reach_m) return true;
   // Cells of side T/√2: users sharing a cell are within T of each other, so each cell is one part; two
   // cells more than two apart along x or y hold no pair within T.
   const double side_m = reach_m / std::sqrt(2.0);
