@@ -19,7 +19,11 @@
 namespace uav {
 namespace {
 
-TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeAndNoFailedOne) {
+TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeOnItsChannelAndNoOtherOne) {
+  // Without channels (the paper's set: every channel), and with a pushed channel per user (the robust
+  // reading's co-channel set: -1 for some users, every channel), on UAVs spread over three channels.
+  for (const bool by_channel : {false, true}) {
+  SCOPED_TRACE(by_channel ? "a pushed channel per user" : "every channel");
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> x(-600.0, 600.0), y(-200.0, 200.0);
   const int m = 120, n = 3000;
@@ -28,6 +32,7 @@ TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeAndN
   for (int i = 0; i < m; ++i) uavs.col(i) = Eigen::Vector2d(x(rng), y(rng));
   SwarmState state = SwarmState::at_rest(uavs);
   for (int i = 0; i < m; i += 7) state.alive[static_cast<std::size_t>(i)] = 0;
+  for (int i = 0; i < m; ++i) state.channels[static_cast<std::size_t>(i)] = i % 3;
   // User 1 at the pushing users' lower-left corner, where the bins start, and every tenth user on a
   // bin's lower-left corner (bins are range / 8 wide here); UAVs 1, 2, 4 and 5 exactly at range outside
   // such users' bins, to the left or below: the lists' margin must keep them.
@@ -45,7 +50,10 @@ TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeAndN
   SpatialGrid grid;
   build_uav_grid(grid, state, range_m, [](int) { return true; });
   detail::RepulsionCandidates candidates;
-  candidates.build(users, pushes, grid, state, range_m);
+  std::vector<int> pushed_channel;
+  if (by_channel)
+    for (int k = 0; k < n; ++k) pushed_channel.push_back(k % 4 - 1);
+  candidates.build(users, pushes, pushed_channel, grid, state, range_m);
   const double range_sq = range_m * range_m;
   int checked = 0;
   for (int k = 0; k < n; ++k) {
@@ -59,6 +67,11 @@ TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeAndN
         EXPECT_EQ(listed.count(i), 0U) << "user " << k << ": failed UAV " << i << " listed";
         continue;
       }
+      const int channel = by_channel ? pushed_channel[static_cast<std::size_t>(k)] : -1;
+      if (channel >= 0 && state.channels[static_cast<std::size_t>(i)] != channel) {
+        EXPECT_EQ(listed.count(i), 0U) << "user " << k << ": UAV " << i << " off channel " << channel << " listed";
+        continue;
+      }
       if ((users.col(k) - state.positions_m.col(i)).squaredNorm() <= range_sq) {
         EXPECT_EQ(listed.count(i), 1U) << "user " << k << ": UAV " << i << " in range but not listed";
         ++checked;
@@ -66,7 +79,8 @@ TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeAndN
     }
     EXPECT_LE(list.id.size(), candidates.longest());
   }
-  EXPECT_GT(checked, 10000);  // the crowd is dense enough that most lists are long
+  EXPECT_GT(checked, 3000);  // the crowd is dense enough that most lists are long
+  }
 }
 
 TEST(RepulsionCandidates, TheTermsAreThePerPairTermsBitsInsideTheSetAndPlusZeroOutside) {

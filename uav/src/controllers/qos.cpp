@@ -166,8 +166,18 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     pushes[u] = !in.qos.satisfied[u] && repulsion_weight(u) > 0.0 && !(co_channel && in.association.serving_uav[u] < 0);
   }
   // Who may be pushed, once per bin of pushing users (repulsion_candidates.h: the same sets and bits).
+  // With the co-channel set, each pushing user's list holds its serving channel's UAVs only.
+  std::vector<int> pushed_channel_of;
+  if (co_channel) {
+    pushed_channel_of.assign(static_cast<std::size_t>(n), -1);
+    for (int k = 0; k < n; ++k) {
+      const int serving = in.association.serving_uav[static_cast<std::size_t>(k)];
+      if (pushes[static_cast<std::size_t>(k)] && serving >= 0)
+        pushed_channel_of[static_cast<std::size_t>(k)] = s.channels[static_cast<std::size_t>(serving)];
+    }
+  }
   detail::RepulsionCandidates candidates;
-  candidates.build(user_at_m, pushes, alive_grid, s, range_m);
+  candidates.build(user_at_m, pushes, pushed_channel_of, alive_grid, s, range_m);
 
   // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent).
   struct Partial {

@@ -8,13 +8,20 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace uav::detail {
 
 void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::vector<std::uint8_t>& pushes,
-                                const SpatialGrid& alive_grid, const SwarmState& state, double range_m) {
+                                const std::vector<int>& pushed_channel, const SpatialGrid& alive_grid,
+                                const SwarmState& state, double range_m) {
   const int n = static_cast<int>(user_at_m.cols());
-  bin_of_user_.assign(static_cast<std::size_t>(n), -1);
+  if (!pushed_channel.empty() && static_cast<int>(pushed_channel.size()) != n)
+    throw std::invalid_argument("RepulsionCandidates::build: pushed_channel has " + std::to_string(pushed_channel.size()) +
+                                " entries for " + std::to_string(n) + " users");
+  list_of_user_.assign(static_cast<std::size_t>(n), -1);
+  found_.clear();
   lists_.clear();
   longest_ = 0;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -31,7 +38,7 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
   // About range / 8: a bin's list then covers (2r + r/8)² against a user's πr², and the lists stay few.
   const BinLayout layout(x0, y0, x1, y1, pushing, std::max(range_m / 8.0, 1.0));
   const double side = layout.side_m();
-  list_of_bin_.assign(layout.bins(), -1);
+  found_of_bin_.assign(layout.bins(), -1);
   // Whether an alive UAV can be within range of a point of the square: its distance to the square, with
   // a margin far above the rounding of the per-pair test ‖z‖² ≤ r² (so that no UAV in range is missed).
   const double reach_m = range_m * (1.0 + 1e-9) + 1e-9;
@@ -41,12 +48,11 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
     const int bx = layout.column(user_at_m(0, k));
     const int by = layout.row(user_at_m(1, k));
     const std::size_t bin = layout.bin(bx, by);
-    if (list_of_bin_[bin] < 0) {
-      list_of_bin_[bin] = static_cast<int>(lists_.size());
-      CandidateList& list = lists_.emplace_back();
+    if (found_of_bin_[bin] < 0) {
+      found_of_bin_[bin] = static_cast<int>(found_.size());
+      std::vector<int>& found = found_.emplace_back().uavs;
       const double lo_x = layout.lo_x_m(bx), hi_x = lo_x + side;
       const double lo_y = layout.lo_y_m(by), hi_y = lo_y + side;
-      std::vector<int> found;
       alive_grid.for_each_near(lo_x + 0.5 * side, lo_y + 0.5 * side, reach_m + half_diagonal_m, [&](int slot) {
         const int i = alive_grid.ids()[static_cast<std::size_t>(slot)];
         const double px = state.positions_m(0, i), py = state.positions_m(1, i);
@@ -55,22 +61,34 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
         if (dx * dx + dy * dy <= reach_m * reach_m) found.push_back(i);
       });
       std::sort(found.begin(), found.end());
-      for (int i : found) {
+    }
+    BinUavs& uavs = found_[static_cast<std::size_t>(found_of_bin_[bin])];
+    const int channel = pushed_channel.empty() ? -1 : std::max(-1, pushed_channel[static_cast<std::size_t>(k)]);
+    int list_index = -1;
+    for (const auto& [c, l] : uavs.list_of_channel)
+      if (c == channel) list_index = l;
+    if (list_index < 0) {
+      list_index = static_cast<int>(lists_.size());
+      uavs.list_of_channel.emplace_back(channel, list_index);
+      CandidateList& list = lists_.emplace_back();
+      for (int i : uavs.uavs) {
+        const int on = state.channels[static_cast<std::size_t>(i)];
+        if (channel >= 0 && on != channel) continue;
         list.x_m.push_back(state.positions_m(0, i));
         list.y_m.push_back(state.positions_m(1, i));
         list.id.push_back(i);
-        list.channel.push_back(state.channels[static_cast<std::size_t>(i)]);
+        list.channel.push_back(on);
         list.id_d.push_back(i);
-        list.channel_d.push_back(list.channel.back());
+        list.channel_d.push_back(on);
       }
-      longest_ = std::max(longest_, found.size());
+      longest_ = std::max(longest_, list.id.size());
     }
-    bin_of_user_[static_cast<std::size_t>(k)] = list_of_bin_[bin];
+    list_of_user_[static_cast<std::size_t>(k)] = list_index;
   }
 }
 
 const CandidateList& RepulsionCandidates::for_user(int k) const {
-  const int list = bin_of_user_[static_cast<std::size_t>(k)];
+  const int list = list_of_user_[static_cast<std::size_t>(k)];
   assert(list >= 0);
   return lists_[static_cast<std::size_t>(list)];
 }

@@ -34,9 +34,13 @@ class RepulsionCandidates {
   /// Bins the users k with `pushes[k]` (at `user_at_m`, [m]) into squares of about range_m / 8 (larger
   /// when the users are spread so far that the bins would outnumber 4·pushing users + 64), and lists for
   /// each bin that holds one the alive UAVs of `alive_grid` (ids index `state`) within `range_m` of the
-  /// bin's square, with a margin against rounding, in increasing id order.
-  void build(const Eigen::Matrix2Xd& user_at_m, const std::vector<std::uint8_t>& pushes, const SpatialGrid& alive_grid,
-             const SwarmState& state, double range_m);
+  /// bin's square, with a margin against rounding, in increasing id order. With `pushed_channel` (one
+  /// entry per user; empty: none) a user k with pushed_channel[k] ≥ 0 gets its bin's list of the UAVs on
+  /// that channel only (the robust reading's co-channel set; -1: every channel). Why: the UAVs off the
+  /// channel are outside such a user's set, and listing them cost a term and a scatter of +0.0 each.
+  void build(const Eigen::Matrix2Xd& user_at_m, const std::vector<std::uint8_t>& pushes,
+             const std::vector<int>& pushed_channel, const SpatialGrid& alive_grid, const SwarmState& state,
+             double range_m);
 
   /// The list of user k's bin; k must be a pushing user of the last build.
   [[nodiscard]] const CandidateList& for_user(int k) const;
@@ -45,8 +49,13 @@ class RepulsionCandidates {
   [[nodiscard]] std::size_t longest() const { return longest_; }
 
  private:
-  std::vector<int> bin_of_user_;  // -1: not pushing
-  std::vector<int> list_of_bin_;  // -1: no pushing user there
+  std::vector<int> list_of_user_;  // -1: not pushing
+  std::vector<int> found_of_bin_;  // -1: no pushing user there; else its entry in found_
+  struct BinUavs {
+    std::vector<int> uavs;                          // every alive UAV within reach of the bin, by id
+    std::vector<std::pair<int, int>> list_of_channel;  // (channel or -1, its list in lists_)
+  };
+  std::vector<BinUavs> found_;
   std::vector<CandidateList> lists_;
   std::size_t longest_ = 0;
 };
