@@ -60,9 +60,9 @@ Eigen::Vector2d braking_input(const Eigen::Vector2d& v, double h, const Dynamics
   return -v * (std::min(limits.max_accel_mps2, speed / h) / speed);
 }
 
-// d e / d p for e = p‖p‖/(2a): (‖p‖ I + p pᵀ/‖p‖)/(2a), applied to w (the matrix is symmetric).
-Eigen::Vector2d braking_jacobian_times(const Eigen::Vector2d& p, const Eigen::Vector2d& w, double a) {
-  const double speed = p.norm();
+// d e / d p for e = p‖p‖/(2a): (‖p‖ I + p pᵀ/‖p‖)/(2a), applied to w (the matrix is symmetric);
+// `speed` is p.norm(), which the caller keeps.
+Eigen::Vector2d braking_jacobian_times(const Eigen::Vector2d& p, double speed, const Eigen::Vector2d& w, double a) {
   if (speed == 0.0) return Eigen::Vector2d::Zero();
   return (speed * w + p * (p.dot(w) / speed)) / (2.0 * a);
 }
@@ -309,12 +309,15 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
   const double h = step_s;
   const double a = limits.max_accel_mps2;
   std::vector<std::uint8_t> active_sep(separation_.size(), 0), active_link(links_.size(), 0);
-  // Each UAV's braking length and vector at its velocity being corrected, kept in step with it: every
-  // pair visit reads them, and a UAV's velocity changes only where a constraint corrects it (the same
-  // functions of the same velocity, so the same bits as computing them at each visit).
+  // Each UAV's speed and braking length and vector at its velocity being corrected, kept in step with it:
+  // every pair visit reads them, and a UAV's velocity changes only where a constraint corrects it (the
+  // same expressions of the same velocity, so the same bits as computing them at each visit).
   const auto refresh = [&](int i) {
-    braking_length_[static_cast<std::size_t>(i)] = braking_length_m(velocity_.col(i), a);
-    braking_vector_.col(i) = braking_vector_m(velocity_.col(i), a);
+    const auto u = static_cast<std::size_t>(i);
+    const Eigen::Vector2d v = velocity_.col(i);
+    speed_[u] = v.norm();
+    braking_length_[u] = braking_length_m(v, a);
+    braking_vector_.col(i) = v * (speed_[u] / (2.0 * a));  // braking_vector_m(v, a)
   };
   for (int i : order_) refresh(i);
   // One constraint's Gauss–Newton step on the two next velocities along the bound's gradient, then the
@@ -322,8 +325,10 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
   auto correct = [&](const Pair& pair, const Witness& w, double excess_m, double sign) {
     const int i = pair.first, j = pair.second;
     const Eigen::Vector2d vi = velocity_.col(i), vj = velocity_.col(j);
-    const Eigen::Vector2d gi = h * w.direction + w.alpha * braking_jacobian_times(vi, w.direction, a);
-    const Eigen::Vector2d gj = -h * w.direction - w.beta * braking_jacobian_times(vj, w.direction, a);
+    const Eigen::Vector2d gi =
+        h * w.direction + w.alpha * braking_jacobian_times(vi, speed_[static_cast<std::size_t>(i)], w.direction, a);
+    const Eigen::Vector2d gj =
+        -h * w.direction - w.beta * braking_jacobian_times(vj, speed_[static_cast<std::size_t>(j)], w.direction, a);
     const double norm_sq = gi.squaredNorm() + gj.squaredNorm();
     if (!(norm_sq > 0.0)) return;
     const double step = sign * excess_m / norm_sq;
@@ -457,6 +462,7 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
   velocity_.setZero(2, m);
   changed_.assign(static_cast<std::size_t>(m), 0);
   braking_length_.resize(static_cast<std::size_t>(m));  // project()'s and fall_back_to_braking()'s
+  speed_.resize(static_cast<std::size_t>(m));
   braking_vector_.resize(2, m);
   for (int i : order_)
     velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);

@@ -121,6 +121,7 @@ class ConstraintFilter {
   std::vector<Pair> links_;       // the tree's links, sorted likewise
   Eigen::Matrix2Xd velocity_;     // the next velocities being corrected [m/s]
   std::vector<std::uint8_t> changed_;  // velocity differs from the nominal one
+  std::vector<double> speed_;           // project(): ‖p‖ of each UAV's velocity being corrected [m/s]
   std::vector<double> braking_length_;  // ‖e‖ of each UAV's velocity being corrected (project) or next one [m] …
   Eigen::Matrix2Xd braking_vector_;     // … and e itself [m]
 };
