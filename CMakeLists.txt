@@ -24,6 +24,17 @@ set(Python3_EXECUTABLE ${UAVCOSIM_PYTHON_EXECUTABLE})
 set(Python_EXECUTABLE ${UAVCOSIM_PYTHON_EXECUTABLE})
 set(PYTHON_EXECUTABLE ${UAVCOSIM_PYTHON_EXECUTABLE})
 
+# Precompiled headers of the heavy third-party header libraries (gtest, toml++, nlohmann/json, fmt, Eigen)
+# for the targets with many translation units: each parsed once per target instead of once per file
+# (docs/testing.md gives the build times). Off: every file includes them as written.
+option(UAVCOSIM_PCH "Precompile the heavy third-party headers" ON)
+# uavcosim_precompile(TARGET HEADER...): TARGET's files start from the precompiled HEADERs.
+function(uavcosim_precompile target)
+  if(UAVCOSIM_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 add_library(uavcosim_warnings INTERFACE)
 target_compile_options(uavcosim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -Werror)

@@ -14,6 +14,7 @@ uavcosim_require(UAVCOSIM_BUILD_COSIM "UAVCOSIM_BUILD_COSIM is OFF (the co-simul
 file(GLOB_RECURSE uav_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/uav/*_test.cpp)
 add_executable(uav_tests ${uav_test_sources})
 target_link_libraries(uav_tests PRIVATE uav GTest::gtest_main uavcosim_warnings)
+uavcosim_precompile(uav_tests <gtest/gtest.h> <Eigen/Core> <vector>)
 # uav/src too: a few internal pieces (the qos controller's repulsion candidates) are tested on their own.
 target_include_directories(uav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/uav ${PROJECT_SOURCE_DIR}/uav/src)
 gtest_discover_tests(uav_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
@@ -31,6 +32,8 @@ if(UAVCOSIM_BUILD_COSIM)
     # The self-registering controllers (python, UAVCOSIM_CONTROLLERS), as OBJECT libraries, as in uavcosim.
     get_property(controller_libraries GLOBAL PROPERTY UAVCOSIM_CONTROLLER_LIBRARIES)
     target_link_libraries(cosim_tests PRIVATE cosim ${controller_libraries} GTest::gtest_main uavcosim_warnings ZLIB::ZLIB fmt::fmt)
+    uavcosim_precompile(cosim_tests <gtest/gtest.h> <nlohmann/json.hpp> <fmt/format.h> <Eigen/Core> <filesystem>
+                        <map> <string> <vector>)
     # cosim/src too: a few internal pieces (the recorder's number formatting) are tested on their own.
     target_include_directories(cosim_tests PRIVATE ${PROJECT_SOURCE_DIR}/cosim/src)
     target_compile_definitions(cosim_tests PRIVATE
