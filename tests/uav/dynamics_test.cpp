@@ -73,7 +73,7 @@ TEST(Dynamics, ClampNormIsTheSquareRootFormulasBitsAtAroundAndFarFromTheLimit) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
   long clamped = 0, kept = 0;
-  for (const double limit : {15.0, 5.0, 1.0, 0.1, 1e-3, 1e-100, 1e-160, 1e-310, 1e100, 1e154, 0.0}) {
+  for (const double limit : {15.0, 5.0, 1.0, 0.1, 1e-3, 1e-100, 1e-160, 1e-310, 1e100, 1e154, 1e200, 0.0}) {
     for (int k = 0; k < 20000; ++k) {
       const double a = angle(rng);
       double norm = limit;
@@ -86,9 +86,10 @@ TEST(Dynamics, ClampNormIsTheSquareRootFormulasBitsAtAroundAndFarFromTheLimit) {
     }
   }
   for (const Eigen::Vector2d& v : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-0.0, 0.0), Eigen::Vector2d(3.0, 4.0),
+                                   Eigen::Vector2d(1e300, 0.0), Eigen::Vector2d(1e160, -1e160),
                                    Eigen::Vector2d(std::numeric_limits<double>::infinity(), 0.0),
                                    Eigen::Vector2d(std::numeric_limits<double>::quiet_NaN(), 1.0)})
-    for (const double limit : {5.0, 4.999999999999999, 0.0, std::numeric_limits<double>::infinity()})
+    for (const double limit : {5.0, 4.999999999999999, 0.0, 1e200, std::numeric_limits<double>::infinity()})
       EXPECT_TRUE(same_bits(clamp_norm(v, limit), reference(v, limit))) << "limit " << limit << ", v " << v.transpose();
   EXPECT_GT(clamped, 1000);  // both branches seen
   EXPECT_GT(kept, 1000);

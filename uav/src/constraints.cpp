@@ -173,7 +173,6 @@ double braking_span_m(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, cons
 
 ConstraintFilter::ConstraintFilter(ConstraintParams params) : params_(params) { params_.validate(); }
 
-
 // Pairs in the order of their UAVs' positions (rank: place in order_), first UAV then second: the order
 // every pass visits them in, independent of the UAVs' indices.
 namespace {

@@ -26,9 +26,10 @@ struct DynamicsParams {
 /// the square root would (below), so the result is the same bits either way.
 [[nodiscard]] inline Eigen::Vector2d clamp_norm(const Eigen::Vector2d& v, double limit) {
   const double sq = v.squaredNorm();
-  // With limit ≥ 1e-100 (limit² a normal double), fl(fl(limit²)·(1 − 2^−50)) < limit², so sq at most that
-  // has sqrt(sq) < limit, whose correct rounding is ≤ limit: the test below would keep v.
-  if (limit >= 1e-100 && sq <= limit * limit * (1.0 - 0x1p-50)) return v;
+  // With limit in [1e-100, 1e100] (limit² a normal double, no overflow), fl(fl(limit²)·(1 − 2^−50)) <
+  // limit², so sq at most that has sqrt(sq) < limit, whose correct rounding is ≤ limit: the test below
+  // would keep v.
+  if (limit >= 1e-100 && limit <= 1e100 && sq <= limit * limit * (1.0 - 0x1p-50)) return v;
   const double norm = std::sqrt(sq);  // v.norm(), as Eigen computes it
   return norm > limit ? Eigen::Vector2d(v * (limit / norm)) : v;
 }
