@@ -1,7 +1,7 @@
 // The constrained reading's safety filter (constraints.h) on its own: one ConstraintFilter::apply on a
 // swarm laid out on a square grid, the city benchmark's start (routes/city/city-20k.toml: 300 UAVs over a
 // 1.2 km × 300 m box, about 35 m apart, inside d = 100 m, so every projection pass corrects pairs) and a
-// grid at 120 m (every pair clear of d: the passes stop early). Run:
+// grid at 120 m (beyond d, though some pairs' braking paths come within it at these speeds). Run:
 //   build/release/bench/uav_bench --benchmark_filter=BM_ConstraintFilter
 // Results in docs/performance.md.
 

@@ -67,6 +67,11 @@ Eigen::Vector2d braking_jacobian_times(const Eigen::Vector2d& p, double speed, c
   return (speed * w + p * (p.dot(w) / speed)) / (2.0 * a);
 }
 
+// e = p·‖p‖/(2a) for a `speed` = p.norm() the caller has already (braking_vector_m's expression).
+Eigen::Vector2d braking_vector_at_speed(const Eigen::Vector2d& p, double speed, double a) {
+  return p * (speed / (2.0 * a));
+}
+
 // A bound with where it is attained: z + α·e_i − β·e_j, and the unit direction w in which moving that
 // point raises the bound.
 struct Witness {
@@ -160,7 +165,14 @@ Witness span_witness(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, const
 }  // namespace
 
 Eigen::Vector2d braking_vector_m(const Eigen::Vector2d& velocity_mps, double max_accel_mps2) {
-  return velocity_mps * (velocity_mps.norm() / (2.0 * max_accel_mps2));
+  return braking_vector_at_speed(velocity_mps, velocity_mps.norm(), max_accel_mps2);
+}
+
+void ConstraintFilter::keep_braking(int i, const Eigen::Vector2d& velocity_mps, double max_accel_mps2) {
+  const auto u = static_cast<std::size_t>(i);
+  speed_[u] = velocity_mps.norm();
+  braking_length_[u] = braking_length_m(velocity_mps, max_accel_mps2);
+  braking_vector_.col(i) = braking_vector_at_speed(velocity_mps, speed_[u], max_accel_mps2);
 }
 
 double braking_clearance_m(const Eigen::Vector2d& z, const Eigen::Vector2d& e_i, const Eigen::Vector2d& e_j) {
@@ -311,13 +323,7 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
   // Each UAV's speed and braking length and vector at its velocity being corrected, kept in step with it:
   // every pair visit reads them, and a UAV's velocity changes only where a constraint corrects it (the
   // same expressions of the same velocity, so the same bits as computing them at each visit).
-  const auto refresh = [&](int i) {
-    const auto u = static_cast<std::size_t>(i);
-    const Eigen::Vector2d v = velocity_.col(i);
-    speed_[u] = v.norm();
-    braking_length_[u] = braking_length_m(v, a);
-    braking_vector_.col(i) = v * (speed_[u] / (2.0 * a));  // braking_vector_m(v, a)
-  };
+  const auto refresh = [&](int i) { keep_braking(i, velocity_.col(i), a); };
   for (int i : order_) refresh(i);
   // One constraint's Gauss–Newton step on the two next velocities along the bound's gradient, then the
   // integrator's limits. `sign` +1: raise a floor (separation); −1: lower a ceiling (link).
@@ -414,10 +420,7 @@ void ConstraintFilter::fall_back_to_braking(const SwarmState& state, const Eigen
       any = true;
     };
     // Each UAV's braking length and vector at its next velocity, once per round (project()'s reason).
-    for (int i : order_) {
-      braking_length_[static_cast<std::size_t>(i)] = braking_length_m(next_v.col(i), a);
-      braking_vector_.col(i) = braking_vector_m(next_v.col(i), a);
-    }
+    for (int i : order_) keep_braking(i, next_v.col(i), a);
     for (const Pair& pair : separation_) {
       const Eigen::Vector2d z = next_q.col(pair.first) - next_q.col(pair.second);
       const double ei_m = braking_length_[static_cast<std::size_t>(pair.first)];
@@ -460,8 +463,8 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
   if (separation_.empty() && links_.empty()) return;
   velocity_.setZero(2, m);
   changed_.assign(static_cast<std::size_t>(m), 0);
-  braking_length_.resize(static_cast<std::size_t>(m));  // project()'s and fall_back_to_braking()'s
-  speed_.resize(static_cast<std::size_t>(m));
+  speed_.resize(static_cast<std::size_t>(m));  // keep_braking()'s, for project() and fall_back_to_braking()
+  braking_length_.resize(static_cast<std::size_t>(m));
   braking_vector_.resize(2, m);
   for (int i : order_)
     velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);

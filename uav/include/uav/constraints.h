@@ -110,6 +110,8 @@ class ConstraintFilter {
   void find_separation_pairs(const SwarmState& state, double step_s, const DynamicsParams& limits);
   void find_tree_links(const SwarmState& state, double step_s, const DynamicsParams& limits);
   void project(const SwarmState& state, double step_s, const DynamicsParams& limits);
+  // Stores UAV i's speed, braking length and braking vector at `velocity_mps` in the members below.
+  void keep_braking(int i, const Eigen::Vector2d& velocity_mps, double max_accel_mps2);
   void fall_back_to_braking(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
                             const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2);
 
@@ -121,8 +123,9 @@ class ConstraintFilter {
   std::vector<Pair> links_;       // the tree's links, sorted likewise
   Eigen::Matrix2Xd velocity_;     // the next velocities being corrected [m/s]
   std::vector<std::uint8_t> changed_;  // velocity differs from the nominal one
-  std::vector<double> speed_;           // project(): ‖p‖ of each UAV's velocity being corrected [m/s]
-  std::vector<double> braking_length_;  // ‖e‖ of each UAV's velocity being corrected (project) or next one [m] …
+  // keep_braking(): at each UAV's velocity being corrected (project) or next one (fall_back_to_braking) …
+  std::vector<double> speed_;           // … ‖p‖ [m/s], …
+  std::vector<double> braking_length_;  // … ‖e‖ [m] …
   Eigen::Matrix2Xd braking_vector_;     // … and e itself [m]
 };
 

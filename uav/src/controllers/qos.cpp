@@ -166,7 +166,8 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     pushes[u] = !in.qos.satisfied[u] && repulsion_weight(u) > 0.0 && !(co_channel && in.association.serving_uav[u] < 0);
   }
   // Who may be pushed, once per bin of pushing users (repulsion_candidates.h: the same sets and bits).
-  // With the co-channel set, each pushing user's list holds its serving channel's UAVs only.
+  // With the co-channel set, each pushing user pushes its serving UAV's channel only: its list holds that
+  // channel's UAVs, and the terms below test it.
   std::vector<int> pushed_channel_of;
   if (co_channel) {
     pushed_channel_of.assign(static_cast<std::size_t>(n), -1);
@@ -221,7 +222,7 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
       const double weight = repulsion_weight(u);
       // Each pushed UAV's column gets its own sum over users in user order, so visiting the UAVs in the
       // list's order gives the same bits as visiting them in any other.
-      const int pushed_channel = co_channel ? s.channels[static_cast<std::size_t>(serving)] : -1;
+      const int pushed_channel = co_channel ? pushed_channel_of[u] : -1;  // the serving UAV's channel
       const detail::CandidateList& list = candidates.for_user(k);
       const std::size_t count = list.id.size();
       // Every candidate's term, +0.0 outside the set, vectorised (repulsion_candidates.h); then the
