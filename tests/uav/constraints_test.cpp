@@ -201,6 +201,82 @@ TEST(ConstraintFilter, CoincidentUavsAtRestArePushedApart) {
   EXPECT_GE(min_distance(state), filter.params().min_separation_m - 1e-9);
 }
 
+// An n × n grid `spacing_m` apart at rest, its corner at the origin.
+SwarmState packed_grid(int n, double spacing_m) {
+  Eigen::Matrix2Xd p(2, n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) p.col(i * n + j) = Eigen::Vector2d(i * spacing_m, j * spacing_m);
+  return SwarmState::at_rest(p);
+}
+
+// A packed group used to be a fixed point: the passes chased targets no input reaches, left some pair
+// closer than now, the check braked it, and braking from rest is rest (docs/model.md, "A packed group").
+// The group's expansion about its centre opens every pair at once. Its pace in closed form: the grid
+// scales by s(t) with rate κ = ṡ/s growing at g = ½·a·D/R² (R the corner's distance from the centre,
+// D the spacing: the most that keeps the closest chasing pair's clearance D − ‖e‖ opening, halved), so
+// s ≈ 1 + g·t²/2 and D reaches d after t* = sqrt(2·(d/D − 1)/g): 15.5 s for 4 × 4 at 33 m, 25.9 s for 6 × 6.
+TEST(ConstraintFilter, APackedGridAtRestSeparatesToDAtItsExpansionsClosedFormPaceWithoutBraking) {
+  const DynamicsParams limits;
+  const Nominal hover = [](const SwarmState& s) { return Eigen::Matrix2Xd::Zero(2, s.size()).eval(); };
+  for (const int n : {4, 6}) {
+    const double spacing_m = 33.0;
+    SwarmState state = packed_grid(n, spacing_m);
+    ConstraintFilter filter(separation_only());
+    const double d = filter.params().min_separation_m;
+    const double radius_m = 0.5 * (n - 1) * spacing_m * std::sqrt(2.0);
+    const double g = 0.5 * limits.max_accel_mps2 * spacing_m / (radius_m * radius_m);
+    const double expected_s = std::sqrt(2.0 * (d / spacing_m - 1.0) / g);
+    double previous = min_distance(state);
+    int reached_at = -1;
+    for (int step = 0; step < static_cast<int>(2.0 * expected_s / kStep_s) && reached_at < 0; ++step) {
+      filtered_step(filter, hover, limits, state);
+      ASSERT_EQ(filter.last_report().braked_uavs, 0) << n << " x " << n << ", step " << step;
+      const double now = min_distance(state);
+      ASSERT_GE(now, previous - 1e-9) << n << " x " << n << ", step " << step;  // never closer
+      previous = now;
+      if (now >= d - 1e-6) reached_at = step;
+    }
+    ASSERT_GE(reached_at, 0) << n << " x " << n << " did not reach d within twice " << expected_s << " s";
+    EXPECT_GE(reached_at * kStep_s, 0.8 * expected_s) << n << " x " << n;
+    EXPECT_LE(reached_at * kStep_s, 1.25 * expected_s) << n << " x " << n;
+  }
+}
+
+// The same kind of group inside a ring of UAVs held at d from its outer members, with the backhaul on:
+// the expansion pushes the ring out (its pairs are corrected, not braked) and the backhaul stays connected.
+TEST(ConstraintFilter, APackedGroupInsideARingAtDSeparatesAndStaysConnected) {
+  const DynamicsParams limits;
+  std::vector<Eigen::Vector2d> points;
+  const int n = 4;
+  const double spacing_m = 33.0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) points.emplace_back(i * spacing_m, j * spacing_m);
+  const double lo = -100.5, hi = (n - 1) * spacing_m + 100.5;
+  const int per_side = static_cast<int>(std::ceil((hi - lo) / 100.5));
+  const double step_m = (hi - lo) / per_side;
+  for (int t = 0; t < per_side; ++t) {
+    points.emplace_back(lo + t * step_m, lo);
+    points.emplace_back(hi - t * step_m, hi);
+    points.emplace_back(lo, hi - t * step_m);
+    points.emplace_back(hi, lo + t * step_m);
+  }
+  Eigen::Matrix2Xd p(2, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t k = 0; k < points.size(); ++k) p.col(static_cast<Eigen::Index>(k)) = points[k];
+  SwarmState state = SwarmState::at_rest(p);
+  ASSERT_TRUE(backhaul_connected(state, 300.0));
+  const Nominal hover = [](const SwarmState& s) { return Eigen::Matrix2Xd::Zero(2, s.size()).eval(); };
+  ConstraintFilter filter(both_on());
+  const double d = filter.params().min_separation_m;
+  int reached_at = -1;
+  for (int step = 0; step < 600; ++step) {
+    filtered_step(filter, hover, limits, state);
+    ASSERT_TRUE(backhaul_connected(state, filter.params().comm_range_m)) << "step " << step;
+    if (reached_at < 0 && min_distance(state) >= d - 1e-6) reached_at = step;
+  }
+  ASSERT_GE(reached_at, 0) << "min separation after 60 s: " << min_distance(state);
+  EXPECT_GE(min_distance(state), d - 1e-6);
+}
+
 // Twelve UAVs at least d apart, at rest over a 1 km square.
 SwarmState spread_out(unsigned seed, int count, double d) {
   std::mt19937_64 rng(seed);

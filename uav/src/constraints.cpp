@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,11 @@ constexpr double kTolerance_m = 1e-9;
 constexpr double kSlack = 1e-4;
 // After this many halvings a blend toward braking goes straight to braking.
 constexpr int kHalvings = 30;
+// A recovering group's expansion rate grows by this share of the most that keeps its closest chasing
+// pair opening (a·D/R²) and of the acceleration limit (a/R).
+constexpr double kExpansionShare = 0.5;
+// A recovering pair then aims this share of the way from its floor to what the expansion gives it.
+constexpr double kExpansionAim = 0.999;
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -383,69 +389,156 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
   report_.links_active = static_cast<int>(std::count(active_link.begin(), active_link.end(), 1));
 }
 
+void ConstraintFilter::integrate_corrected(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2,
+                                           const std::vector<double>& lambda, double step_s,
+                                           const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2) {
+  const double h = step_s;
+  for (int i : order_) {
+    const std::size_t iu = static_cast<std::size_t>(i);
+    const Eigen::Vector2d v = state.velocities_mps.col(i);
+    Eigen::Vector2d u;
+    if (!changed_[iu] && lambda[iu] == 1.0) {
+      u = nominal_mps2.col(i);  // untouched: bit-identical
+    } else {
+      const Eigen::Vector2d braked = next_velocity(v, braking_input(v, h, limits), h, limits);
+      const Eigen::Vector2d wanted = braked + lambda[iu] * (velocity_.col(i) - braked);
+      u = lambda[iu] == 0.0 ? braking_input(v, h, limits) : Eigen::Vector2d((wanted - v) / h);
+    }
+    corrected_mps2.col(i) = u;
+    next_v_.col(i) = next_velocity(v, u, h, limits);
+    next_q_.col(i) = state.positions_m.col(i) + next_v_.col(i) * h;
+  }
+}
+
+void ConstraintFilter::find_violations(double max_accel_mps2) {
+  violated_.clear();
+  // Each UAV's braking length and vector at its next velocity, once per check (project()'s reason).
+  for (int i : order_) keep_braking(i, next_v_.col(i), max_accel_mps2);
+  for (const Pair& pair : separation_) {
+    const Eigen::Vector2d z = next_q_.col(pair.first) - next_q_.col(pair.second);
+    const double ei_m = braking_length_[static_cast<std::size_t>(pair.first)];
+    const double ej_m = braking_length_[static_cast<std::size_t>(pair.second)];
+    const double floor_m = pair.bound_m - kTolerance_m;
+    if (clearance_surely_at_least(z, ei_m, ej_m, floor_m) ||
+        clearance_surely_at_least_along_z(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second), ei_m,
+                                          ej_m, floor_m))
+      continue;
+    const double c = braking_clearance_m(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second));
+    if (c < floor_m) violated_.push_back(&pair);
+  }
+  for (const Pair& pair : links_) {
+    const Eigen::Vector2d z = next_q_.col(pair.first) - next_q_.col(pair.second);
+    if (span_surely_at_most(z, braking_length_[static_cast<std::size_t>(pair.first)],
+                            braking_length_[static_cast<std::size_t>(pair.second)], pair.bound_m + kTolerance_m))
+      continue;
+    const double s = braking_span_m(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second));
+    if (s > pair.bound_m + kTolerance_m) violated_.push_back(&pair);
+  }
+}
+
 void ConstraintFilter::fall_back_to_braking(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2,
                                             double step_s, const DynamicsParams& limits,
                                             Eigen::Matrix2Xd& corrected_mps2) {
-  const double h = step_s;
-  const double a = limits.max_accel_mps2;
   const int m = state.size();
   std::vector<double> lambda(static_cast<std::size_t>(m), 1.0);
-  Eigen::Matrix2Xd next_q(2, m), next_v(2, m);
   std::vector<std::uint8_t> blend(static_cast<std::size_t>(m), 0);
   for (int round = 0;; ++round) {
-    // The inputs of this round, and the state the integrator makes of them.
-    for (int i : order_) {
-      const std::size_t iu = static_cast<std::size_t>(i);
-      const Eigen::Vector2d v = state.velocities_mps.col(i);
-      Eigen::Vector2d u;
-      if (!changed_[iu] && lambda[iu] == 1.0) {
-        u = nominal_mps2.col(i);  // untouched: bit-identical
-      } else {
-        const Eigen::Vector2d braked = next_velocity(v, braking_input(v, h, limits), h, limits);
-        const Eigen::Vector2d wanted = braked + lambda[iu] * (velocity_.col(i) - braked);
-        u = lambda[iu] == 0.0 ? braking_input(v, h, limits) : Eigen::Vector2d((wanted - v) / h);
-      }
-      corrected_mps2.col(i) = u;
-      next_v.col(i) = next_velocity(v, u, h, limits);
-      next_q.col(i) = state.positions_m.col(i) + next_v.col(i) * h;
-    }
-    // Every constraint on that state; the UAVs of a violated one blend further toward braking. A pair
-    // that both brake holds (braking keeps every bound), so the loop ends.
+    // The inputs of this round, the state the integrator makes of them, and every constraint on that
+    // state; the UAVs of a violated one blend further toward braking. A pair that both brake holds
+    // (braking keeps every bound), so the loop ends.
+    integrate_corrected(state, nominal_mps2, lambda, step_s, limits, corrected_mps2);
+    find_violations(limits.max_accel_mps2);
     std::fill(blend.begin(), blend.end(), 0);
     bool any = false;
-    auto mark = [&](const Pair& pair) {
-      if (lambda[static_cast<std::size_t>(pair.first)] == 0.0 && lambda[static_cast<std::size_t>(pair.second)] == 0.0) return;
-      blend[static_cast<std::size_t>(pair.first)] = 1;
-      blend[static_cast<std::size_t>(pair.second)] = 1;
+    for (const Pair* pair : violated_) {
+      if (lambda[static_cast<std::size_t>(pair->first)] == 0.0 && lambda[static_cast<std::size_t>(pair->second)] == 0.0)
+        continue;
+      blend[static_cast<std::size_t>(pair->first)] = 1;
+      blend[static_cast<std::size_t>(pair->second)] = 1;
       any = true;
-    };
-    // Each UAV's braking length and vector at its next velocity, once per round (project()'s reason).
-    for (int i : order_) keep_braking(i, next_v.col(i), a);
-    for (const Pair& pair : separation_) {
-      const Eigen::Vector2d z = next_q.col(pair.first) - next_q.col(pair.second);
-      const double ei_m = braking_length_[static_cast<std::size_t>(pair.first)];
-      const double ej_m = braking_length_[static_cast<std::size_t>(pair.second)];
-      const double floor_m = pair.bound_m - kTolerance_m;
-      if (clearance_surely_at_least(z, ei_m, ej_m, floor_m) ||
-          clearance_surely_at_least_along_z(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second), ei_m,
-                                            ej_m, floor_m))
-        continue;
-      const double c = braking_clearance_m(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second));
-      if (c < floor_m) mark(pair);
-    }
-    for (const Pair& pair : links_) {
-      const Eigen::Vector2d z = next_q.col(pair.first) - next_q.col(pair.second);
-      if (span_surely_at_most(z, braking_length_[static_cast<std::size_t>(pair.first)],
-                              braking_length_[static_cast<std::size_t>(pair.second)], pair.bound_m + kTolerance_m))
-        continue;
-      const double s = braking_span_m(z, braking_vector_.col(pair.first), braking_vector_.col(pair.second));
-      if (s > pair.bound_m + kTolerance_m) mark(pair);
     }
     if (!any) break;
     for (int i : order_)
       if (blend[static_cast<std::size_t>(i)]) lambda[static_cast<std::size_t>(i)] = round < kHalvings ? 0.5 * lambda[static_cast<std::size_t>(i)] : 0.0;
   }
   report_.braked_uavs = static_cast<int>(std::count_if(lambda.begin(), lambda.end(), [](double l) { return l < 1.0; }));
+}
+
+void ConstraintFilter::start_from_nominal(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
+                                          const DynamicsParams& limits) {
+  changed_.assign(static_cast<std::size_t>(state.size()), 0);
+  for (int i : order_)
+    velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);
+}
+
+void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2,
+                                              double step_s, const DynamicsParams& limits) {
+  const double h = step_s;
+  const double a = limits.max_accel_mps2;
+  const std::size_t n = order_.size();
+  // Groups: the UAVs joined by recovering pairs (union–find on ranks, the lower rank the root).
+  std::vector<std::size_t> root(n);
+  std::iota(root.begin(), root.end(), std::size_t{0});
+  const auto find = [&](std::size_t k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
+  for (const Pair& pair : separation_) {
+    if (!(pair.bound_m < params_.min_separation_m)) continue;
+    const std::size_t r1 = find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair.first)]));
+    const std::size_t r2 = find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair.second)]));
+    if (r1 != r2) root[std::max(r1, r2)] = std::min(r1, r2);
+  }
+  // Restart from the nominal velocities, then every group's members from its expansion.
+  start_from_nominal(state, nominal_mps2, h, limits);
+  std::vector<std::vector<int>> members(n);
+  for (std::size_t k = 0; k < n; ++k) members[find(k)].push_back(order_[k]);
+  std::vector<double> closest_m(n, std::numeric_limits<double>::infinity());
+  for (const Pair& pair : separation_) {
+    if (!(pair.bound_m < params_.min_separation_m)) continue;
+    const double dist = (state.positions_m.col(pair.first) - state.positions_m.col(pair.second)).norm();
+    const std::size_t group = find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair.first)]));
+    if (dist > 0.0) closest_m[group] = std::min(closest_m[group], dist);
+  }
+  for (std::size_t g = 0; g < n; ++g) {
+    const std::vector<int>& group = members[g];
+    if (group.size() < 2 || !std::isfinite(closest_m[g])) continue;
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero(), mean_v = Eigen::Vector2d::Zero();
+    for (int i : group) {
+      centre += state.positions_m.col(i);
+      mean_v += state.velocities_mps.col(i);
+    }
+    centre /= static_cast<double>(group.size());
+    mean_v /= static_cast<double>(group.size());
+    double radius_sq = 0.0, moment = 0.0, spread_sq = 0.0;
+    for (int i : group) {
+      const Eigen::Vector2d x = state.positions_m.col(i) - centre;
+      radius_sq = std::max(radius_sq, x.squaredNorm());
+      spread_sq += x.squaredNorm();
+      moment += (state.velocities_mps.col(i) - mean_v).dot(x);
+    }
+    if (!(radius_sq > 0.0)) continue;
+    const double radius = std::sqrt(radius_sq);
+    const double rate_now = std::max(0.0, moment / spread_sq);  // [1/s]
+    const double growth = kExpansionShare * std::min(a * closest_m[g] / radius_sq, a / radius);  // [1/s²]
+    const double rate_next = rate_now + h * growth;
+    ++report_.expanded_groups;
+    for (int i : group) {
+      const Eigen::Vector2d wanted = mean_v + rate_next * (state.positions_m.col(i) - centre);
+      velocity_.col(i) = reachable(state.velocities_mps.col(i), wanted, h, limits);
+      changed_[static_cast<std::size_t>(i)] = 1;
+    }
+  }
+  // Each recovering pair aims at no more than the expansion gives it, so that its targets can all be had
+  // at once.
+  for (Pair& pair : separation_) {
+    if (!(pair.bound_m < params_.min_separation_m)) continue;
+    const int i = pair.first, j = pair.second;
+    const Eigen::Vector2d z = state.positions_m.col(i) + h * velocity_.col(i) - (state.positions_m.col(j) + h * velocity_.col(j));
+    const double reached_m = braking_clearance_m(z, braking_vector_m(velocity_.col(i), a), braking_vector_m(velocity_.col(j), a));
+    pair.target_m = reached_m > pair.bound_m ? std::min(pair.target_m, pair.bound_m + kExpansionAim * (reached_m - pair.bound_m))
+                                             : pair.bound_m;
+  }
 }
 
 void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
@@ -462,13 +555,24 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
   find_tree_links(state, step_s, limits);
   if (separation_.empty() && links_.empty()) return;
   velocity_.setZero(2, m);
-  changed_.assign(static_cast<std::size_t>(m), 0);
   speed_.resize(static_cast<std::size_t>(m));  // keep_braking()'s, for project() and fall_back_to_braking()
   braking_length_.resize(static_cast<std::size_t>(m));
   braking_vector_.resize(2, m);
-  for (int i : order_)
-    velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);
+  start_from_nominal(state, nominal_mps2, step_s, limits);
+  next_q_.resize(2, m);
+  next_v_.resize(2, m);
   project(state, step_s, limits);
+  if (report_.separation_violated > 0) {
+    // A packed group can chase targets no input reaches and end with some pair closer than now, which the
+    // check would brake: from rest, a fixed point. Then aim every group at its own expansion instead.
+    const std::vector<double> untouched(static_cast<std::size_t>(m), 1.0);
+    integrate_corrected(state, nominal_mps2, untouched, step_s, limits, corrected_mps2);
+    find_violations(limits.max_accel_mps2);
+    if (!violated_.empty()) {
+      aim_at_group_expansion(state, nominal_mps2, step_s, limits);
+      project(state, step_s, limits);
+    }
+  }
   fall_back_to_braking(state, nominal_mps2, step_s, limits, corrected_mps2);
 }
 

@@ -34,8 +34,12 @@
 ///               as they meet; the tree's other links draw each part along.
 ///
 /// How: Gauss–Seidel projection of the next velocities on the constraints (each one's gradient, then
-/// the integrator's limits), a fixed number of passes, in an order fixed by the UAVs' positions; then
-/// a check of every constraint on the integrator's actual result, and for the UAVs of any pair still
+/// the integrator's limits), a fixed number of passes, in an order fixed by the UAVs' positions. When
+/// some pair is below d and the projected velocities violate a constraint (a packed group's targets
+/// cannot all be had at once), a second projection starts every recovering group (UAVs joined by pairs
+/// below d) from its expansion about its centre, the expansion rate growing at half of a·D/R² (D its
+/// closest pair, R its farthest UAV from the centre), and aims each recovering pair at no more than that
+/// expansion gives it, which opens every pair of the group at once. Then a check of every constraint on the integrator's actual result, and for the UAVs of any pair still
 /// violating, a blend of their corrected velocity toward braking, halved until every constraint holds
 /// (braking satisfies all of them). Deterministic: single-threaded, every loop in the order of the UAVs'
 /// positions (x, then y), so that the result does not depend on the UAVs' indices (except for UAVs at
@@ -75,6 +79,7 @@ struct ConstraintReport {
   int links_active = 0;          ///< Tree links whose constraint corrected the input.
   int bridges = 0;               ///< Tree links longer than r − margin (parts to reconnect).
   int braked_uavs = 0;           ///< UAVs whose corrected velocity was blended toward braking.
+  int expanded_groups = 0;       ///< Recovering groups aimed at their expansion (a second projection).
 };
 
 /// A distance-based lower and upper bound on a pair over "both brake" (the file comment): the clearance
@@ -109,9 +114,22 @@ class ConstraintFilter {
   void order_alive(const SwarmState& state);
   void find_separation_pairs(const SwarmState& state, double step_s, const DynamicsParams& limits);
   void find_tree_links(const SwarmState& state, double step_s, const DynamicsParams& limits);
+  // The corrected velocities set to what the integrator makes of the nominal input, none changed.
+  void start_from_nominal(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
+                          const DynamicsParams& limits);
   void project(const SwarmState& state, double step_s, const DynamicsParams& limits);
   // Stores UAV i's speed, braking length and braking vector at `velocity_mps` in the members below.
   void keep_braking(int i, const Eigen::Vector2d& velocity_mps, double max_accel_mps2);
+  // The next state (next_q_, next_v_) and inputs of the corrected velocities blended toward braking by
+  // `lambda` (1: as corrected; 0: braking), and the constraints that state violates (violated_).
+  void integrate_corrected(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, const std::vector<double>& lambda,
+                           double step_s, const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2);
+  void find_violations(double max_accel_mps2);
+  // Restarts the corrected velocities from the nominal ones, sets every recovering group's members (UAVs
+  // joined by pairs below d) to the group's expansion about its centre, and lowers each recovering pair's
+  // target to what that expansion gives it (docs/model.md, "A packed group that starts inside d").
+  void aim_at_group_expansion(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
+                              const DynamicsParams& limits);
   void fall_back_to_braking(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
                             const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2);
 
@@ -127,6 +145,8 @@ class ConstraintFilter {
   std::vector<double> speed_;           // … ‖p‖ [m/s], …
   std::vector<double> braking_length_;  // … ‖e‖ [m] …
   Eigen::Matrix2Xd braking_vector_;     // … and e itself [m]
+  Eigen::Matrix2Xd next_q_, next_v_;    // integrate_corrected()'s [m], [m/s]
+  std::vector<const Pair*> violated_;   // find_violations()'s
 };
 
 }  // namespace uav
