@@ -277,6 +277,34 @@ TEST(ConstraintFilter, APackedGroupInsideARingAtDSeparatesAndStaysConnected) {
   EXPECT_GE(min_distance(state), d - 1e-6);
 }
 
+// Only a group the first projection cannot hold is restarted from its expansion: a pair closer than d
+// that the projection separates on its own keeps that projection's result, bit for bit, while a packed
+// group 2 km away expands.
+TEST(ConstraintFilter, AGroupTheFirstProjectionHoldsKeepsItsResultWhileAnotherGroupExpands) {
+  const DynamicsParams limits;
+  const Nominal hover = [](const SwarmState& s) { return Eigen::Matrix2Xd::Zero(2, s.size()).eval(); };
+  SwarmState pair_alone = make_state({{0, 0}, {30, 0}});
+  SwarmState both = packed_grid(4, 33.0);
+  both.positions_m.array().row(0) += 2000.0;
+  Eigen::Matrix2Xd positions(2, both.size() + 2);
+  positions << pair_alone.positions_m, both.positions_m;
+  both = SwarmState::at_rest(positions);
+  ConstraintFilter alone(separation_only()), together(separation_only());
+  int expanding_steps = 0;
+  for (int step = 0; step < 100; ++step) {
+    Eigen::Matrix2Xd u_alone, u_together;
+    alone.apply(pair_alone, hover(pair_alone), kStep_s, limits, u_alone);
+    together.apply(both, hover(both), kStep_s, limits, u_together);
+    if (together.last_report().expanded_groups > 0) ++expanding_steps;
+    EXPECT_EQ(alone.last_report().expanded_groups, 0) << "step " << step;
+    for (int i = 0; i < 2; ++i)
+      for (int r = 0; r < 2; ++r) ASSERT_EQ(u_together(r, i), u_alone(r, i)) << "step " << step << ", UAV " << i;
+    integrate(u_alone, kStep_s, limits, pair_alone);
+    integrate(u_together, kStep_s, limits, both);
+  }
+  EXPECT_GE(expanding_steps, 10);  // the grid did need its expansion
+}
+
 // Twelve UAVs at least d apart, at rest over a 1 km square.
 SwarmState spread_out(unsigned seed, int count, double d) {
   std::mt19937_64 rng(seed);

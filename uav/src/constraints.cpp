@@ -471,11 +471,11 @@ void ConstraintFilter::start_from_nominal(const SwarmState& state, const Eigen::
     velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);
 }
 
-void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2,
-                                              double step_s, const DynamicsParams& limits) {
+void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, double step_s, const DynamicsParams& limits) {
   const double h = step_s;
   const double a = limits.max_accel_mps2;
   const std::size_t n = order_.size();
+  expanding_.assign(static_cast<std::size_t>(state.size()), 0);
   // Groups: the UAVs joined by recovering pairs (union–find on ranks, the lower rank the root).
   std::vector<std::size_t> root(n);
   std::iota(root.begin(), root.end(), std::size_t{0});
@@ -489,8 +489,13 @@ void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, const Eig
     const std::size_t r2 = find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair.second)]));
     if (r1 != r2) root[std::max(r1, r2)] = std::min(r1, r2);
   }
-  // Restart from the nominal velocities, then every group's members from its expansion.
-  start_from_nominal(state, nominal_mps2, h, limits);
+  // The groups that the first projection left violating a constraint (a pair or link of theirs); the
+  // rest of the swarm keeps that projection's velocities.
+  std::vector<std::uint8_t> failed(n, 0);
+  for (const Pair* pair : violated_) {
+    failed[find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair->first)]))] = 1;
+    failed[find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair->second)]))] = 1;
+  }
   std::vector<std::vector<int>> members(n);
   for (std::size_t k = 0; k < n; ++k) members[find(k)].push_back(order_[k]);
   std::vector<double> closest_m(n, std::numeric_limits<double>::infinity());
@@ -502,7 +507,7 @@ void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, const Eig
   }
   for (std::size_t g = 0; g < n; ++g) {
     const std::vector<int>& group = members[g];
-    if (group.size() < 2 || !std::isfinite(closest_m[g])) continue;
+    if (!failed[g] || group.size() < 2 || !std::isfinite(closest_m[g])) continue;
     Eigen::Vector2d centre = Eigen::Vector2d::Zero(), mean_v = Eigen::Vector2d::Zero();
     for (int i : group) {
       centre += state.positions_m.col(i);
@@ -527,12 +532,13 @@ void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, const Eig
       const Eigen::Vector2d wanted = mean_v + rate_next * (state.positions_m.col(i) - centre);
       velocity_.col(i) = reachable(state.velocities_mps.col(i), wanted, h, limits);
       changed_[static_cast<std::size_t>(i)] = 1;
+      expanding_[static_cast<std::size_t>(i)] = 1;
     }
   }
   // Each recovering pair aims at no more than the expansion gives it, so that its targets can all be had
   // at once.
   for (Pair& pair : separation_) {
-    if (!(pair.bound_m < params_.min_separation_m)) continue;
+    if (!(pair.bound_m < params_.min_separation_m) || !expanding_[static_cast<std::size_t>(pair.first)]) continue;
     const int i = pair.first, j = pair.second;
     const Eigen::Vector2d z = state.positions_m.col(i) + h * velocity_.col(i) - (state.positions_m.col(j) + h * velocity_.col(j));
     const double reached_m = braking_clearance_m(z, braking_vector_m(velocity_.col(i), a), braking_vector_m(velocity_.col(j), a));
@@ -569,7 +575,7 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
     integrate_corrected(state, nominal_mps2, untouched, step_s, limits, corrected_mps2);
     find_violations(limits.max_accel_mps2);
     if (!violated_.empty()) {
-      aim_at_group_expansion(state, nominal_mps2, step_s, limits);
+      aim_at_group_expansion(state, step_s, limits);
       project(state, step_s, limits);
     }
   }

@@ -37,7 +37,8 @@
 /// the integrator's limits), a fixed number of passes, in an order fixed by the UAVs' positions. When
 /// some pair is below d and the projected velocities violate a constraint (a packed group's targets
 /// cannot all be had at once), a second projection starts every recovering group (UAVs joined by pairs
-/// below d) from its expansion about its centre, the expansion rate growing at half of a·D/R² (D its
+/// below d) that has a violated pair or link from its expansion about its centre (the rest keep the
+/// first projection's velocities), the expansion rate growing at half of a·D/R² (D its
 /// closest pair, R its farthest UAV from the centre), and aims each recovering pair at no more than that
 /// expansion gives it, which opens every pair of the group at once. Then a check of every constraint on the integrator's actual result, and for the UAVs of any pair still
 /// violating, a blend of their corrected velocity toward braking, halved until every constraint holds
@@ -125,11 +126,11 @@ class ConstraintFilter {
   void integrate_corrected(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, const std::vector<double>& lambda,
                            double step_s, const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2);
   void find_violations(double max_accel_mps2);
-  // Restarts the corrected velocities from the nominal ones, sets every recovering group's members (UAVs
-  // joined by pairs below d) to the group's expansion about its centre, and lowers each recovering pair's
-  // target to what that expansion gives it (docs/model.md, "A packed group that starts inside d").
-  void aim_at_group_expansion(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
-                              const DynamicsParams& limits);
+  // For every recovering group (UAVs joined by pairs below d) that the projection left violating a
+  // constraint (violated_): its members' corrected velocities set to the group's expansion about its
+  // centre, and its recovering pairs' targets lowered to what that expansion gives them; the rest keep
+  // theirs (docs/model.md, "A packed group that starts inside d").
+  void aim_at_group_expansion(const SwarmState& state, double step_s, const DynamicsParams& limits);
   void fall_back_to_braking(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
                             const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2);
 
@@ -147,6 +148,7 @@ class ConstraintFilter {
   Eigen::Matrix2Xd braking_vector_;     // … and e itself [m]
   Eigen::Matrix2Xd next_q_, next_v_;    // integrate_corrected()'s [m], [m/s]
   std::vector<const Pair*> violated_;   // find_violations()'s
+  std::vector<std::uint8_t> expanding_; // aim_at_group_expansion(): UAV set to its group's expansion
 };
 
 }  // namespace uav
