@@ -570,7 +570,8 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
   project(state, step_s, limits);
   if (report_.separation_violated > 0) {
     // A packed group can chase targets no input reaches and end with some pair closer than now, which the
-    // check would brake: from rest, a fixed point. Then aim every group at its own expansion instead.
+    // check would brake: from rest, a fixed point. Then every group it could not hold starts again from
+    // its own expansion, which opens all of its pairs at once.
     const std::vector<double> untouched(static_cast<std::size_t>(m), 1.0);
     integrate_corrected(state, nominal_mps2, untouched, step_s, limits, corrected_mps2);
     find_violations(limits.max_accel_mps2);
