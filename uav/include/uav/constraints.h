@@ -38,9 +38,10 @@
 /// some pair is below d and the projected velocities violate a constraint (a packed group's targets
 /// cannot all be had at once), a second projection starts every recovering group (UAVs joined by pairs
 /// below d) that has a violated pair or link from its expansion about its centre (the rest keep the
-/// first projection's velocities), the expansion rate growing at half of a·D/R² (D its
-/// closest pair, R its farthest UAV from the centre), and aims each recovering pair at no more than that
-/// expansion gives it, which opens every pair of the group at once. Then a check of every constraint on the integrator's actual result, and for the UAVs of any pair still
+/// first projection's velocities), the expansion rate growing at half of min(a·D/R², a/R) (D its
+/// closest pair, R its farthest UAV from the centre), and aims each recovering pair at no more than
+/// that expansion gives it, which opens every pair of the group at once. Then a check of every
+/// constraint on the integrator's actual result, and for the UAVs of any pair still
 /// violating, a blend of their corrected velocity toward braking, halved until every constraint holds
 /// (braking satisfies all of them). Deterministic: single-threaded, every loop in the order of the UAVs'
 /// positions (x, then y), so that the result does not depend on the UAVs' indices (except for UAVs at
