@@ -43,6 +43,7 @@ void BM_ConstraintFilter(benchmark::State& bench) {
   bench.counters["active"] = report.separation_active;
   bench.counters["violated"] = report.separation_violated;
   bench.counters["braked"] = report.braked_uavs;
+  bench.counters["expanded_groups"] = report.expanded_groups;  // groups the second projection restarted
 }
 BENCHMARK(BM_ConstraintFilter)
     ->ArgNames({"uavs", "spacing_m"})
