@@ -437,7 +437,7 @@ void ConstraintFilter::find_violations(double max_accel_mps2) {
 }
 
 void ConstraintFilter::fall_back_to_braking(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2,
-                                            double step_s, const DynamicsParams& limits,
+                                            double step_s, const DynamicsParams& limits, bool checked,
                                             Eigen::Matrix2Xd& corrected_mps2) {
   const int m = state.size();
   std::vector<double> lambda(static_cast<std::size_t>(m), 1.0);
@@ -446,8 +446,11 @@ void ConstraintFilter::fall_back_to_braking(const SwarmState& state, const Eigen
     // The inputs of this round, the state the integrator makes of them, and every constraint on that
     // state; the UAVs of a violated one blend further toward braking. A pair that both brake holds
     // (braking keeps every bound), so the loop ends.
-    integrate_corrected(state, nominal_mps2, lambda, step_s, limits, corrected_mps2);
-    find_violations(limits.max_accel_mps2);
+    // (Round 0 with `checked`: apply() has just made this check of the corrected velocities.)
+    if (round > 0 || !checked) {
+      integrate_corrected(state, nominal_mps2, lambda, step_s, limits, corrected_mps2);
+      find_violations(limits.max_accel_mps2);
+    }
     std::fill(blend.begin(), blend.end(), 0);
     bool any = false;
     for (const Pair* pair : violated_) {
@@ -464,13 +467,6 @@ void ConstraintFilter::fall_back_to_braking(const SwarmState& state, const Eigen
   report_.braked_uavs = static_cast<int>(std::count_if(lambda.begin(), lambda.end(), [](double l) { return l < 1.0; }));
 }
 
-void ConstraintFilter::start_from_nominal(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
-                                          const DynamicsParams& limits) {
-  changed_.assign(static_cast<std::size_t>(state.size()), 0);
-  for (int i : order_)
-    velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);
-}
-
 void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, double step_s, const DynamicsParams& limits) {
   const double h = step_s;
   const double a = limits.max_accel_mps2;
@@ -483,8 +479,10 @@ void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, double st
     while (root[k] != k) k = root[k] = root[root[k]];
     return k;
   };
+  // A recovering pair: below d at the start (its floor is where it is, not d).
+  const auto recovering = [&](const Pair& pair) { return pair.bound_m < params_.min_separation_m; };
   for (const Pair& pair : separation_) {
-    if (!(pair.bound_m < params_.min_separation_m)) continue;
+    if (!recovering(pair)) continue;
     const std::size_t r1 = find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair.first)]));
     const std::size_t r2 = find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair.second)]));
     if (r1 != r2) root[std::max(r1, r2)] = std::min(r1, r2);
@@ -500,7 +498,7 @@ void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, double st
   for (std::size_t k = 0; k < n; ++k) members[find(k)].push_back(order_[k]);
   std::vector<double> closest_m(n, std::numeric_limits<double>::infinity());
   for (const Pair& pair : separation_) {
-    if (!(pair.bound_m < params_.min_separation_m)) continue;
+    if (!recovering(pair)) continue;
     const double dist = (state.positions_m.col(pair.first) - state.positions_m.col(pair.second)).norm();
     const std::size_t group = find(static_cast<std::size_t>(rank_[static_cast<std::size_t>(pair.first)]));
     if (dist > 0.0) closest_m[group] = std::min(closest_m[group], dist);
@@ -538,7 +536,7 @@ void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, double st
   // Each recovering pair aims at no more than the expansion gives it, so that its targets can all be had
   // at once.
   for (Pair& pair : separation_) {
-    if (!(pair.bound_m < params_.min_separation_m) || !expanding_[static_cast<std::size_t>(pair.first)]) continue;
+    if (!recovering(pair) || !expanding_[static_cast<std::size_t>(pair.first)]) continue;
     const int i = pair.first, j = pair.second;
     const Eigen::Vector2d z = state.positions_m.col(i) + h * velocity_.col(i) - (state.positions_m.col(j) + h * velocity_.col(j));
     const double reached_m = braking_clearance_m(z, braking_vector_m(velocity_.col(i), a), braking_vector_m(velocity_.col(j), a));
@@ -564,10 +562,13 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
   speed_.resize(static_cast<std::size_t>(m));  // keep_braking()'s, for project() and fall_back_to_braking()
   braking_length_.resize(static_cast<std::size_t>(m));
   braking_vector_.resize(2, m);
-  start_from_nominal(state, nominal_mps2, step_s, limits);
+  changed_.assign(static_cast<std::size_t>(m), 0);
+  for (int i : order_)
+    velocity_.col(i) = next_velocity(state.velocities_mps.col(i), nominal_mps2.col(i), step_s, limits);
   next_q_.resize(2, m);
   next_v_.resize(2, m);
   project(state, step_s, limits);
+  bool checked = false;  // violated_ holds the check of the corrected velocities as they are
   if (report_.separation_violated > 0) {
     // A packed group can chase targets no input reaches and end with some pair closer than now, which the
     // check would brake: from rest, a fixed point. Then every group it could not hold starts again from
@@ -575,12 +576,13 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
     const std::vector<double> untouched(static_cast<std::size_t>(m), 1.0);
     integrate_corrected(state, nominal_mps2, untouched, step_s, limits, corrected_mps2);
     find_violations(limits.max_accel_mps2);
-    if (!violated_.empty()) {
+    checked = violated_.empty();
+    if (!checked) {
       aim_at_group_expansion(state, step_s, limits);
       project(state, step_s, limits);
     }
   }
-  fall_back_to_braking(state, nominal_mps2, step_s, limits, corrected_mps2);
+  fall_back_to_braking(state, nominal_mps2, step_s, limits, checked, corrected_mps2);
 }
 
 }  // namespace uav

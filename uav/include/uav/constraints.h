@@ -116,9 +116,6 @@ class ConstraintFilter {
   void order_alive(const SwarmState& state);
   void find_separation_pairs(const SwarmState& state, double step_s, const DynamicsParams& limits);
   void find_tree_links(const SwarmState& state, double step_s, const DynamicsParams& limits);
-  // The corrected velocities set to what the integrator makes of the nominal input, none changed.
-  void start_from_nominal(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
-                          const DynamicsParams& limits);
   void project(const SwarmState& state, double step_s, const DynamicsParams& limits);
   // Stores UAV i's speed, braking length and braking vector at `velocity_mps` in the members below.
   void keep_braking(int i, const Eigen::Vector2d& velocity_mps, double max_accel_mps2);
@@ -132,8 +129,9 @@ class ConstraintFilter {
   // centre, and its recovering pairs' targets lowered to what that expansion gives them; the rest keep
   // theirs (docs/model.md, "A packed group that starts inside d").
   void aim_at_group_expansion(const SwarmState& state, double step_s, const DynamicsParams& limits);
+  // `checked`: violated_ already holds the check of the corrected velocities (its first round's).
   void fall_back_to_braking(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
-                            const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2);
+                            const DynamicsParams& limits, bool checked, Eigen::Matrix2Xd& corrected_mps2);
 
   ConstraintParams params_;
   ConstraintReport report_;
