@@ -4,6 +4,11 @@ if(bench_sources)
   target_link_libraries(uav_bench PRIVATE uav benchmark::benchmark_main uavcosim_warnings)
 endif()
 
+# A packed group's recovery under the constraint filter alone (packed_recovery.cpp, docs/model.md): not
+# timed, the figures of "A packed group that starts inside d".
+add_executable(packed_recovery ${CMAKE_CURRENT_SOURCE_DIR}/packed_recovery.cpp)
+target_link_libraries(packed_recovery PRIVATE uav uavcosim_warnings)
+
 # The libsumo floor (sumo_floor.cpp): a bare loop that steps a .sumocfg and reads every person, for
 # scripts/bench-cosim.py. Only where the co-simulation (and so SUMO) is built.
 if(UAVCOSIM_BUILD_COSIM)

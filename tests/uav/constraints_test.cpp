@@ -243,7 +243,7 @@ TEST(ConstraintFilter, APackedGridAtRestSeparatesToDAtItsExpansionsClosedFormPac
 }
 
 // The same kind of group inside a ring of UAVs held at d from its outer members, with the backhaul on:
-// the expansion pushes the ring out (its pairs are corrected, not braked) and the backhaul stays connected.
+// the expansion pushes the ring out and the backhaul stays connected throughout.
 TEST(ConstraintFilter, APackedGroupInsideARingAtDSeparatesAndStaysConnected) {
   const DynamicsParams limits;
   std::vector<Eigen::Vector2d> points;
