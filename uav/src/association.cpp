@@ -3,6 +3,7 @@
 #include "bin_layout.h"
 #include "nearest_candidates.h"
 #include "parallel.h"
+#include "radix_sort.h"
 #include "uav/spatial_grid.h"
 
 #include <algorithm>
@@ -32,28 +33,20 @@ bool served_before(const Users& users, const std::vector<double>& nearest_sq_m2,
 // nearest other eligible alive UAV within range that still has room. A spatial grid keeps
 // it to the UAVs near each; it stays sequential, since each user's choice depends on who came before.
 void overflow_to_next(const Users& users, const SwarmState& state, double range_sq_m2, int capacity, Association& out) {
-  // Sorted on packed keys (the order of served_before: a total order, so any sort gives the same list).
-  struct Key {
-    bool regular;
-    double nearest_sq_m2;
-    int user;
-    bool operator<(const Key& o) const {
-      if (regular != o.regular) return !regular;
-      if (nearest_sq_m2 != o.nearest_sq_m2) return nearest_sq_m2 < o.nearest_sq_m2;
-      return user < o.user;
-    }
-  };
-  std::vector<Key> keys;
+  // In the order of served_before: premium first (the flag in the key's top bit), then nearest first,
+  // then by user index (the users enter in index order and the sort is stable: radix_sort.h).
+  std::vector<std::uint64_t> keys, key_scratch;
+  std::vector<int> left_out, user_scratch;
   for (int k = 0; k < users.size(); ++k) {
     const auto u = static_cast<std::size_t>(k);
-    if (out.serving_uav[u] < 0 && out.nearest_uav[u] >= 0 && out.nearest_sq_m2[u] <= range_sq_m2)
-      keys.push_back({users.classes[u] != UserClass::premium, out.nearest_sq_m2[u], k});
+    if (out.serving_uav[u] >= 0 || out.nearest_uav[u] < 0 || !(out.nearest_sq_m2[u] <= range_sq_m2)) continue;
+    const std::uint64_t regular = users.classes[u] != UserClass::premium ? 1u : 0u;
+    keys.push_back(regular << 63 | detail::nonnegative_double_key(out.nearest_sq_m2[u]));
+    left_out.push_back(k);
   }
-  std::sort(keys.begin(), keys.end());
-  std::vector<int> left_out(keys.size());
-  for (std::size_t a = 0; a < keys.size(); ++a) left_out[a] = keys[a].user;
+  detail::radix_sort_stable(keys, left_out, key_scratch, user_scratch);
   if (left_out.empty()) return;
-  // The alive UAVs with room, in a spatial grid, and, once per bin of left-out users (squares of r/4),
+  // The alive UAVs with room, in a spatial grid, and, once per bin of left-out users (squares of r/16),
   // the list of those within range of the bin's square, nearest to its centre first. A user scans its
   // bin's list, skipping the UAVs that filled since, and stops once every later UAV is provably farther
   // than the best found: the UAV a scan of every UAV with room gives (least squared distance within
@@ -79,27 +72,42 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   };
   struct Bin {
     double center_x_m, center_y_m, half_diagonal_m;
+    double margin_m;  // far above the rounding of the distances below (the scan's bound)
     std::vector<Candidate> list;
     // next[c]: the list index from which to look for a UAV with room at or after c (c itself until it is
     // seen full). A UAV that fills stays full, so a scan skips every full UAV once per bin, not once per
     // user (a disjoint-set "next" with path compression): the UAVs nearest a bin fill first.
     std::vector<std::size_t> next;
   };
+  // The left-out users' positions and classes in their order (one gather, so that the scan below reads
+  // them in sequence), and their bounding box.
+  const std::size_t count = left_out.size();
+  std::vector<double> left_x(count), left_y(count);
+  std::vector<std::uint8_t> left_premium(count);
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (int k : left_out) {
-    x0 = std::min(x0, users.positions_m(0, k));
-    x1 = std::max(x1, users.positions_m(0, k));
-    y0 = std::min(y0, users.positions_m(1, k));
-    y1 = std::max(y1, users.positions_m(1, k));
+  for (std::size_t a = 0; a < count; ++a) {
+    const int k = left_out[a];
+    left_x[a] = users.positions_m(0, k);
+    left_y[a] = users.positions_m(1, k);
+    left_premium[a] = users.classes[static_cast<std::size_t>(k)] == UserClass::premium;
+    x0 = std::min(x0, left_x[a]);
+    x1 = std::max(x1, left_x[a]);
+    y0 = std::min(y0, left_y[a]);
+    y1 = std::max(y1, left_y[a]);
   }
   // Left-out users are within range of a UAV, so finite; their bins grow while too many.
-  const detail::BinLayout layout(x0, y0, x1, y1, static_cast<int>(left_out.size()), std::max(range_m / 4.0, 1.0));
+  const detail::BinLayout layout(x0, y0, x1, y1, static_cast<int>(left_out.size()), std::max(range_m / 16.0, 1.0));
   const double side = layout.side_m();
   std::vector<int> bin_of_cell(layout.bins(), -1);
   std::vector<Bin> bins;
-  const auto bin_of = [&](double x, double y) -> Bin& {
-    const int bx = layout.column(x);
-    const int by = layout.row(y);
+  // Each left-out user's square, in one pass apart from the scan (whose branches would otherwise stall
+  // on these divisions).
+  std::vector<int> left_column(count), left_row(count);
+  for (std::size_t a = 0; a < count; ++a) {
+    left_column[a] = layout.column(left_x[a]);
+    left_row[a] = layout.row(left_y[a]);
+  }
+  const auto bin_of = [&](int bx, int by) -> Bin& {
     int& b = bin_of_cell[layout.bin(bx, by)];
     if (b >= 0) return bins[static_cast<std::size_t>(b)];
     b = static_cast<int>(bins.size());
@@ -110,10 +118,14 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     bin.center_x_m = lo_x + 0.5 * side;
     bin.center_y_m = lo_y + 0.5 * side;
     bin.half_diagonal_m = (0.5 * side + pad_m) * std::sqrt(2.0);
+    bin.margin_m = 1e-9 * (bin.half_diagonal_m + std::abs(bin.center_x_m) + std::abs(bin.center_y_m)) + 1e-9;
     const double reach_m = range_m * (1.0 + 1e-9) + 1e-9 + bin.half_diagonal_m;
     grid.for_each_near(bin.center_x_m, bin.center_y_m, reach_m, [&](int slot) {
       const double px = grid.xs()[static_cast<std::size_t>(slot)], py = grid.ys()[static_cast<std::size_t>(slot)];
-      const double center_m = std::hypot(px - bin.center_x_m, py - bin.center_y_m);
+      // Within a few ulps of the true distance (the scan's margin covers them; hypot's care for overflow
+      // costs more than the rest of the list's making).
+      const double cx = px - bin.center_x_m, cy = py - bin.center_y_m;
+      const double center_m = std::sqrt(cx * cx + cy * cy);
       if (!(center_m <= reach_m)) return;
       const int uav = grid.ids()[static_cast<std::size_t>(slot)];
       bin.list.push_back({center_m, px, py, uav, state.channels[static_cast<std::size_t>(uav)] == 0});
@@ -126,12 +138,11 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     return bin;
   };
   auto rooms = static_cast<int>(index.size());
-  for (int k : left_out) {
+  for (std::size_t a = 0; a < count; ++a) {
     if (rooms == 0) break;
-    const auto u = static_cast<std::size_t>(k);
-    const bool premium = users.classes[u] == UserClass::premium;
-    const double x = users.positions_m(0, k), y = users.positions_m(1, k);
-    Bin& bin = bin_of(x, y);
+    const bool premium = left_premium[a] != 0;
+    const double x = left_x[a], y = left_y[a];
+    Bin& bin = bin_of(left_column[a], left_row[a]);
     // The first index ≥ c of a UAV with room (the list's end if none), compressing the path walked.
     const auto with_room = [&](std::size_t c) {
       std::size_t at = c;
@@ -154,7 +165,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     };
     // A UAV at distance c from the centre is at least c − half diagonal from every user of the bin; the
     // margin stands far above the rounding of these distances.
-    const double margin_m = 1e-9 * (bin.half_diagonal_m + std::abs(bin.center_x_m) + std::abs(bin.center_y_m)) + 1e-9;
+    const double margin_m = bin.margin_m;
     double best_sq = std::numeric_limits<double>::infinity();
     int best = -1;
     for (std::size_t at = with_room(0); at < bin.list.size(); at = with_room(at + 1)) {
@@ -173,7 +184,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
       }
     }
     if (best < 0) continue;
-    out.serving_uav[u] = best;
+    out.serving_uav[static_cast<std::size_t>(left_out[a])] = best;
     --out.unserved_over_capacity;
     if (++out.served[static_cast<std::size_t>(best)] >= capacity) --rooms;
   }
