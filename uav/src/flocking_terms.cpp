@@ -98,7 +98,10 @@ void lattice_and_consensus(const ControlView& view, const ControlParams& control
       if (z.squaredNorm() >= range_sq) continue;  // N_i: neighbours within r
       const double z_sigma = sigma_norm(z, eps);
       const Eigen::Vector2d n_ij = sigma_gradient(z, eps);
-      double weight = phi_alpha(z_sigma, d_sigma, r_sigma, control);
+      // ρ_h(‖z‖_σ / r_α), once for φ_α's weight (phi_alpha's own product) and for g's a_ij: its cosine
+      // was a tenth of the paper reading's step at 300 UAVs.
+      const double a_ij = bump(z_sigma / r_sigma, control.bump_h);
+      double weight = a_ij * phi(z_sigma - d_sigma, control.a, control.b);
       weight += ramp[static_cast<std::size_t>(own_load ? i : j)];
       f += weight * n_ij;
       const double distance = std::sqrt(z.squaredNorm());
@@ -109,7 +112,7 @@ void lattice_and_consensus(const ControlView& view, const ControlParams& control
         const double excess = fleet.min_separation_m / std::max(distance, 1e-3) - 1.0;
         f -= control.separation_barrier_mps2 * excess * unit;
       }
-      g += bump(z_sigma / r_sigma, control.bump_h) * (s.velocities_mps.col(j) - s.velocities_mps.col(i));
+      g += a_ij * (s.velocities_mps.col(j) - s.velocities_mps.col(i));
     }
     out.lattice.col(i) = f;
     out.consensus.col(i) = g;
