@@ -130,6 +130,57 @@ TEST(Incentive, CoChannelRepulsionPushesOnlyUavsOnTheServingChannel) {
   EXPECT_EQ(t.incentive(0, 0), 0.0);
 }
 
+TEST(Incentive, RepulsionSumsEveryHeldBackUsersTermOnEachUavAcrossChunksAndBins) {
+  // 6,000 unserved users (three chunks of parallel.h's 2,048) spread in 2-D over several of the
+  // repulsion's bins around three UAVs, below target by a deficit that varies per user: each UAV's
+  // incentive is the sum, over the users within range of it, of c1·((ρ − C)/ρ)·σ_ε(q_i − x_k), both
+  // components, and with mean weighting that sum over its count (the closed form, term by term).
+  SwarmParams control;
+  control.control.a = control.control.b = 1e-9;  // silence the lattice: only the incentive acts
+  control.qos.seek_speed_mps = 0.0;              // nobody is served: no seek either
+  Frozen f;
+  f.state = make_state({{0, 0}, {250, 120}, {-180, 260}});
+  const int n = 6000, m = 3;
+  f.users.positions_m.resize(2, n);
+  for (int k = 0; k < n; ++k) {
+    const double angle = 2.399963 * k, radius = 420.0 * std::sqrt((k + 0.5) / n);  // a sunflower disc
+    f.users.positions_m.col(k) = Eigen::Vector2d(40.0 + radius * std::cos(angle), 60.0 + radius * std::sin(angle));
+    f.users.classes.push_back(k % 3 == 0 ? UserClass::premium : UserClass::regular);
+    f.users.target_rate_mbps.push_back(10.0);
+    f.qos.rate_mbps.push_back(0.1 * (k % 90));  // deficits 1.0 … 0.11
+    f.qos.satisfied.push_back(0);
+  }
+  f.association.serving_uav.assign(n, -1);
+  f.association.nearest_uav.assign(n, 0);
+  f.association.candidates.assign(m, 0);
+  f.association.served.assign(m, 0);
+  const double range_sq = control.fleet.comm_range_m * control.fleet.comm_range_m -
+                          control.fleet.altitude_m * control.fleet.altitude_m;
+  Eigen::Matrix2Xd want = Eigen::Matrix2Xd::Zero(2, m);
+  std::vector<int> count(m, 0);
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < m; ++i) {
+      const Eigen::Vector2d z = f.state.positions_m.col(i) - f.users.positions_m.col(k);
+      if (z.squaredNorm() > range_sq) continue;
+      want.col(i) += control.control.c1 * repulsion_deficit(f.qos.rate_mbps[k], 10.0) * sigma_gradient(z, 0.1);
+      ++count[static_cast<std::size_t>(i)];
+    }
+  for (int i = 0; i < m; ++i) ASSERT_GT(count[static_cast<std::size_t>(i)], 1000) << i;  // each UAV pushed by many
+  SwarmParams mean = control;
+  mean.qos.user_terms = UserTermWeighting::mean;
+  for (const int threads : {1, 2, 3}) {
+    control.threads = mean.threads = threads;
+    const ControlTerms sum_terms = controls_of(f, control), mean_terms = controls_of(f, mean);
+    for (int i = 0; i < m; ++i)
+      for (int axis = 0; axis < 2; ++axis) {
+        const double scale = std::abs(want(axis, i)) + 1.0;
+        EXPECT_NEAR(sum_terms.incentive(axis, i), want(axis, i), 1e-9 * scale) << "UAV " << i << " axis " << axis;
+        EXPECT_NEAR(mean_terms.incentive(axis, i), want(axis, i) / count[static_cast<std::size_t>(i)], 1e-9 * scale)
+            << "UAV " << i << " axis " << axis;
+      }
+  }
+}
+
 TEST(Incentive, MeanWeightingDividesTheUserSumsByTheirCount) {
   SwarmParams sum, mean;
   mean.qos.user_terms = UserTermWeighting::mean;

@@ -1,7 +1,7 @@
 // The qos controller's per-bin repulsion candidates (uav/src/controllers/repulsion_candidates.h): each
-// pushing user's list holds every alive UAV within range of it, and the kernel gives the per-pair term's
-// bits. Together they make the binned repulsion the per-user query's (the regression hashes check the
-// whole controller).
+// pushing user's list holds every alive UAV within range of it, and the kernel sums the per-pair term's
+// bits. Together they give the binned repulsion the per-user query's sets and terms (the sums then run
+// per list: qos.cpp; the Incentive tests check the controller's terms against closed forms).
 
 #include "controllers/repulsion_candidates.h"
 
@@ -83,7 +83,7 @@ TEST(RepulsionCandidates, EveryPushingUsersListHoldsEveryAliveUavWithinRangeOnIt
   }
 }
 
-TEST(RepulsionCandidates, TheTermsAreThePerPairTermsBitsInsideTheSetAndPlusZeroOutside) {
+TEST(RepulsionCandidates, TheSumsLoseThePerPairTermsBitsInsideTheSetAndStayAsTheyWereOutside) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> coordinate(-500.0, 500.0);
   const std::size_t count = 257;  // not a multiple of any vector width
@@ -104,7 +104,7 @@ TEST(RepulsionCandidates, TheTermsAreThePerPairTermsBitsInsideTheSetAndPlusZeroO
   const double eps = 1e-4, weight = 3.75;
   const int serving = 3 * 10, attractor = 3 * 11;
   // Every build of the kernel this CPU runs (cpu_dispatch.h: baseline x86-64 and AVX2), and the one
-  // repulsion_terms picks: each gives the scalar expression's bits.
+  // repulsion_accumulate picks: each gives the scalar expression's bits.
   std::vector<detail::Isa> builds{detail::Isa::baseline};
   if (detail::isa_available(detail::Isa::avx2)) builds.push_back(detail::Isa::avx2);
   for (const detail::Isa isa : builds)
@@ -112,14 +112,21 @@ TEST(RepulsionCandidates, TheTermsAreThePerPairTermsBitsInsideTheSetAndPlusZeroO
   for (const int pushed_channel : {-1, 1}) {
     SCOPED_TRACE(::testing::Message() << "isa " << static_cast<int>(isa) << (dispatched ? ", dispatched" : "")
                                       << ", pushed channel " << pushed_channel);
-    std::vector<double> tx(count), ty(count);
-    std::vector<double> in(count);
+    // Accumulators that already hold sums (−0.0 among them, which a +0.0 added would turn into +0.0).
+    std::vector<double> sum_x(count), sum_y(count), sum_n(count);
+    for (std::size_t c = 0; c < count; ++c) {
+      sum_x[c] = c % 5 == 0 ? -0.0 : coordinate(rng);
+      sum_y[c] = c % 7 == 0 ? -0.0 : coordinate(rng);
+      sum_n[c] = static_cast<double>(c % 4);
+    }
+    const std::vector<double> before_x = sum_x, before_y = sum_y, before_n = sum_n;
     if (dispatched)
-      detail::repulsion_terms(list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel, range_sq,
-                              tx.data(), ty.data(), in.data());
+      detail::repulsion_accumulate(list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel, range_sq,
+                                   sum_x.data(), sum_y.data(), sum_n.data());
     else
-      detail::repulsion_terms_for(isa, list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel,
-                                  range_sq, tx.data(), ty.data(), in.data());
+      detail::repulsion_accumulate_for(isa, list, user.x(), user.y(), eps, weight, serving, attractor, pushed_channel,
+                                       range_sq, sum_x.data(), sum_y.data(), sum_n.data());
+    std::vector<double> in(count);
     int inside = 0;
     for (std::size_t c = 0; c < count; ++c) {
       // The expression the per-user query evaluated (qos.cpp before the bins), and its set.
@@ -128,9 +135,12 @@ TEST(RepulsionCandidates, TheTermsAreThePerPairTermsBitsInsideTheSetAndPlusZeroO
       const Eigen::Vector2d term = weight * (z / std::sqrt(1.0 + eps * sq));
       const bool want = list.id[c] != serving && list.id[c] != attractor &&
                         (pushed_channel < 0 || list.channel[c] == pushed_channel) && sq <= range_sq;
+      in[c] = sum_n[c] - before_n[c];
       EXPECT_EQ(in[c], want ? 1.0 : 0.0) << c;
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(tx[c]), std::bit_cast<std::uint64_t>(want ? term.x() : 0.0)) << c;
-      EXPECT_EQ(std::bit_cast<std::uint64_t>(ty[c]), std::bit_cast<std::uint64_t>(want ? term.y() : 0.0)) << c;
+      const double want_x = want ? before_x[c] - term.x() : before_x[c];
+      const double want_y = want ? before_y[c] - term.y() : before_y[c];
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(sum_x[c]), std::bit_cast<std::uint64_t>(want_x)) << c;
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(sum_y[c]), std::bit_cast<std::uint64_t>(want_y)) << c;
       inside += want;
     }
     EXPECT_EQ(in[7], 1.0);  // at range exactly, on channel 7 % 3 = 1

@@ -180,7 +180,10 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
   detail::RepulsionCandidates candidates;
   candidates.build(user_at_m, pushes, pushed_channel_of, alive_grid, s, range_m);
 
-  // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent).
+  // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent). In a
+  // chunk, a UAV's column sums its attraction terms in user order, then the repulsion's sums of the
+  // chunk's lists, each summed in user order, lists in the order the chunk's users first reach them:
+  // the same order for any thread count.
   struct Partial {
     Eigen::Matrix2Xd pull;
     std::vector<int> count;
@@ -190,8 +193,11 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     Partial& p = partials[static_cast<std::size_t>(chunk)];
     p.pull = Eigen::Matrix2Xd::Zero(2, m);
     p.count.assign(static_cast<std::size_t>(m), 0);
-    std::vector<double> tx(candidates.longest()), ty(candidates.longest());
-    std::vector<double> in_set(candidates.longest());
+    // The repulsion's sums per candidate of each list the chunk reaches, in blocks (first reach order).
+    std::vector<int> block_of_list(static_cast<std::size_t>(candidates.lists()), -1);
+    std::vector<int> reached;               // lists, in first-reach order
+    std::vector<std::size_t> block_start;   // each one's block in the sums
+    std::vector<double> sum_x, sum_y, sum_count;
     for (int k = begin; k < end; ++k) {
       const auto u = static_cast<std::size_t>(k);
       const Eigen::Vector2d x = user_at_m.col(k);
@@ -220,24 +226,33 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
       }
       if (!pushes[u]) continue;
       const double weight = repulsion_weight(u);
-      // Each pushed UAV's column gets its own sum over users in user order, so visiting the UAVs in the
-      // list's order gives the same bits as visiting them in any other.
       const int pushed_channel = co_channel ? pushed_channel_of[u] : -1;  // the serving UAV's channel
-      const detail::CandidateList& list = candidates.for_user(k);
-      const std::size_t count = list.id.size();
-      // Every candidate's term, +0.0 outside the set, vectorised (repulsion_candidates.h); then the
-      // scatter: subtracting +0.0 leaves every double as it was (−0.0 included) and counts 0, and a term
-      // in the set is subtracted as the per-pair query did.
-      detail::repulsion_terms(list, x.x(), x.y(), eps, weight, serving, attractor, pushed_channel, range_sq, tx.data(),
-                              ty.data(), in_set.data());
-      double* const pull = p.pull.data();
-      int* const pushed = p.count.data();
-      const int* const ids = list.id.data();
-      for (std::size_t c = 0; c < count; ++c) {
-        const int i = ids[c];
-        pull[2 * i] -= tx[c];
-        pull[2 * i + 1] -= ty[c];
-        pushed[i] += static_cast<int>(in_set[c]);
+      const int l = candidates.list_of(k);
+      const detail::CandidateList& list = candidates.list(l);
+      int& block = block_of_list[static_cast<std::size_t>(l)];
+      if (block < 0) {
+        block = static_cast<int>(reached.size());
+        reached.push_back(l);
+        block_start.push_back(sum_x.size());
+        sum_x.resize(sum_x.size() + list.id.size(), 0.0);
+        sum_y.resize(sum_y.size() + list.id.size(), 0.0);
+        sum_count.resize(sum_count.size() + list.id.size(), 0.0);
+      }
+      // Every candidate's term where it is in the set, vectorised (repulsion_candidates.h).
+      const std::size_t at = block_start[static_cast<std::size_t>(block)];
+      detail::repulsion_accumulate(list, x.x(), x.y(), eps, weight, serving, attractor, pushed_channel, range_sq,
+                                   sum_x.data() + at, sum_y.data() + at, sum_count.data() + at);
+    }
+    // Each list's sums into the columns of its UAVs; a candidate no user of the chunk pushed adds nothing.
+    for (std::size_t b = 0; b < reached.size(); ++b) {
+      const detail::CandidateList& list = candidates.list(reached[b]);
+      const std::size_t at = block_start[b];
+      for (std::size_t c = 0; c < list.id.size(); ++c) {
+        if (sum_count[at + c] == 0.0) continue;
+        const int i = list.id[c];
+        p.pull(0, i) += sum_x[at + c];
+        p.pull(1, i) += sum_y[at + c];
+        p.count[static_cast<std::size_t>(i)] += static_cast<int>(sum_count[at + c]);
       }
     }
   });

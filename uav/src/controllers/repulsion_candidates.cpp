@@ -87,10 +87,12 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
   }
 }
 
-const CandidateList& RepulsionCandidates::for_user(int k) const {
+const CandidateList& RepulsionCandidates::for_user(int k) const { return lists_[static_cast<std::size_t>(list_of(k))]; }
+
+int RepulsionCandidates::list_of(int k) const {
   const int list = list_of_user_[static_cast<std::size_t>(k)];
   assert(list >= 0);
-  return lists_[static_cast<std::size_t>(list)];
+  return list;
 }
 
 }  // namespace uav::detail

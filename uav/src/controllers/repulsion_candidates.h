@@ -6,9 +6,9 @@
 // lookup and branches per candidate: ~15 ns a pair against ~3 ns for the interference sum's). Here the
 // pushing users are binned; each bin gets, once, the list of alive UAVs within r of its rectangle (a
 // superset of every one of its users' sets, structure of arrays), and each user runs a vectorised loop
-// over its bin's list (repulsion_kernel) before the exact per-pair tests. The pushed set of a user,
-// every term and the order in which each UAV's column sums them are those of the per-user query: the
-// outputs are bit-identical.
+// over its bin's list (repulsion_kernel) before the exact per-pair tests. The pushed set of a user and
+// every term are those of the per-user query, bit for bit; the sums run per list (qos.cpp says in which
+// order).
 
 #include "uav/spatial_grid.h"
 #include "uav/state.h"
@@ -45,6 +45,12 @@ class RepulsionCandidates {
   /// The list of user k's bin; k must be a pushing user of the last build.
   [[nodiscard]] const CandidateList& for_user(int k) const;
 
+  /// The index of user k's list (k a pushing user of the last build), in [0, lists()), and that list.
+  [[nodiscard]] int list_of(int k) const;
+  [[nodiscard]] const CandidateList& list(int l) const { return lists_[static_cast<std::size_t>(l)]; }
+  /// Number of lists of the last build.
+  [[nodiscard]] int lists() const { return static_cast<int>(lists_.size()); }
+
   /// The longest list [-] (scratch sizes).
   [[nodiscard]] std::size_t longest() const { return longest_; }
 
@@ -61,18 +67,23 @@ class RepulsionCandidates {
 };
 
 /// For each candidate c of `list`, the repulsion term of the user at (x, y) [m] on it, as qos.cpp's
-/// per-pair term computes it: z = (x − list.x_m[c], y − list.y_m[c]), (tx, ty)[c] = weight · z / sqrt(1 +
-/// ε‖z‖²) (sigma_gradient's operations and order, then the weight), when the candidate is in the user's
-/// set (its id is neither `serving` nor `attractor`, its channel is `pushed_channel` unless that is -1,
-/// and ‖z‖² ≤ `range_sq_m2`; in_set[c] = 1.0), else +0.0 (in_set[c] = 0.0). One branch-free loop that GCC
-/// vectorises (repulsion_kernel.cpp is compiled with -fno-math-errno, which changes no result), with AVX2
-/// when the CPU has it (the same bits: cpu_dispatch.h).
-void repulsion_terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
-                     int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set);
+/// per-pair term computes it: z = (x − list.x_m[c], y − list.y_m[c]), t = weight · z / sqrt(1 + ε‖z‖²)
+/// (sigma_gradient's operations and order, then the weight), subtracted from (acc_x, acc_y)[c] and 1.0
+/// added to acc_count[c] when the candidate is in the user's set (its id is neither `serving` nor
+/// `attractor`, its channel is `pushed_channel` unless that is -1, and ‖z‖² ≤ `range_sq_m2`); the
+/// accumulators are left as they were (−0.0 included) otherwise. Why accumulate per candidate: the users
+/// of a bin share its list, so their sums stay in the list's order, in vector lanes, instead of a scalar
+/// scatter into every pushed UAV's column per pair (qos.cpp adds each list's sums to the columns once per
+/// chunk of users). One branch-free loop that GCC vectorises (repulsion_kernel.cpp is compiled with
+/// -fno-math-errno, which changes no result), with AVX2 when the CPU has it (the same bits:
+/// cpu_dispatch.h).
+void repulsion_accumulate(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
+                          int serving, int attractor, int pushed_channel, double range_sq_m2, double* acc_x,
+                          double* acc_y, double* acc_count);
 
-/// repulsion_terms built for `isa` (which must be isa_available()): tests compare the builds' bits.
-void repulsion_terms_for(Isa isa, const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
-                         int serving, int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty,
-                         double* in_set);
+/// repulsion_accumulate built for `isa` (which must be isa_available()): tests compare the builds' bits.
+void repulsion_accumulate_for(Isa isa, const CandidateList& list, double x, double y, double epsilon_per_m2,
+                              double weight, int serving, int attractor, int pushed_channel, double range_sq_m2,
+                              double* acc_x, double* acc_y, double* acc_count);
 
 }  // namespace uav::detail

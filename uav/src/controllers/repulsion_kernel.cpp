@@ -1,4 +1,4 @@
-// The qos controller's repulsion terms over one bin's candidates (repulsion_candidates.h), in a file of its
+// The qos controller's repulsion sums over one bin's candidates (repulsion_candidates.h), in a file of its
 // own: compiled with -fno-math-errno (uav/CMakeLists.txt) so that GCC vectorises std::sqrt and the
 // divisions (sqrtpd, divpd); with errno semantics it keeps a scalar call path for negative arguments,
 // which cannot occur here (1 + ε‖z‖² ≥ 1). Square roots and quotients are correctly rounded either way.
@@ -16,8 +16,8 @@ namespace {
 // One loop per channel rule, so that the rule is no branch inside it.
 template <bool any_channel>
 void terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, double serving,
-           double attractor, double pushed_channel, double range_sq_m2, double* __restrict tx, double* __restrict ty,
-           double* __restrict in_set) {
+           double attractor, double pushed_channel, double range_sq_m2, double* __restrict acc_x,
+           double* __restrict acc_y, double* __restrict acc_count) {
   const double* const xs = list.x_m.data();
   const double* const ys = list.y_m.data();
   const double* const ids = list.id_d.data();
@@ -38,49 +38,51 @@ void terms(const CandidateList& list, double x, double y, double epsilon_per_m2,
     in = ids[c] == serving ? 0.0 : in;
     in = ids[c] == attractor ? 0.0 : in;
     if constexpr (!any_channel) in = channels[c] == pushed_channel ? in : 0.0;
-    tx[c] = in != 0.0 ? term_x : 0.0;
-    ty[c] = in != 0.0 ? term_y : 0.0;
-    in_set[c] = in;
+    // Subtracting +0.0 leaves every double as it was (−0.0 included).
+    acc_x[c] -= in != 0.0 ? term_x : 0.0;
+    acc_y[c] -= in != 0.0 ? term_y : 0.0;
+    acc_count[c] += in;
   }
 }
 
 void terms_any_isa(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
-                   int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set) {
+                   int attractor, int pushed_channel, double range_sq_m2, double* acc_x, double* acc_y, double* acc_count) {
   // Ids and channels as doubles (exact below 2^53): SSE2 has no 64-bit integer comparison.
   if (pushed_channel < 0)
-    terms<true>(list, x, y, epsilon_per_m2, weight, serving, attractor, -1.0, range_sq_m2, tx, ty, in_set);
+    terms<true>(list, x, y, epsilon_per_m2, weight, serving, attractor, -1.0, range_sq_m2, acc_x, acc_y, acc_count);
   else
-    terms<false>(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+    terms<false>(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
 }
 
 UAV_TARGET_AVX2 void terms_avx2(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
-                                int serving, int attractor, int pushed_channel, double range_sq_m2, double* tx,
-                                double* ty, double* in_set) {
-  terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+                                int serving, int attractor, int pushed_channel, double range_sq_m2, double* acc_x,
+                                double* acc_y, double* acc_count) {
+  terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
 }
 
 UAV_TARGET_BASELINE void terms_baseline(const CandidateList& list, double x, double y, double epsilon_per_m2,
                                         double weight, int serving, int attractor, int pushed_channel,
-                                        double range_sq_m2, double* tx, double* ty, double* in_set) {
-  terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+                                        double range_sq_m2, double* acc_x, double* acc_y, double* acc_count) {
+  terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
 }
 
 }  // namespace
 
-void repulsion_terms_for(Isa isa, const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
-                         int serving, int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty,
-                         double* in_set) {
+void repulsion_accumulate_for(Isa isa, const CandidateList& list, double x, double y, double epsilon_per_m2,
+                              double weight, int serving, int attractor, int pushed_channel, double range_sq_m2,
+                              double* acc_x, double* acc_y, double* acc_count) {
   assert(isa_available(isa));
   if (isa == Isa::avx2)
-    terms_avx2(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+    terms_avx2(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
   else
-    terms_baseline(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, tx, ty, in_set);
+    terms_baseline(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
 }
 
-void repulsion_terms(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight, int serving,
-                     int attractor, int pushed_channel, double range_sq_m2, double* tx, double* ty, double* in_set) {
-  repulsion_terms_for(best_isa(), list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2,
-                      tx, ty, in_set);
+void repulsion_accumulate(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
+                          int serving, int attractor, int pushed_channel, double range_sq_m2, double* acc_x,
+                          double* acc_y, double* acc_count) {
+  repulsion_accumulate_for(best_isa(), list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel,
+                           range_sq_m2, acc_x, acc_y, acc_count);
 }
 
 }  // namespace uav::detail
