@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <string>
 #include <cmath>
 #include <random>
 
@@ -93,6 +96,80 @@ TEST(Lattice, ASeparateLatticeRangeIgnoresNeighboursBeyondIt) {
   const Frozen f = no_users(make_state({{0, 0}, {150, 0}}));
   EXPECT_EQ(controls_of(f, control).lattice.norm(), 0.0);  // 150 m > 120 m: not a neighbour any more
   EXPECT_GT(controls_of(f).lattice(0, 0), 0.0);          // within r = 300 m it attracts
+}
+
+// The lattice and consensus as the equations read, one ordered pair at a time: every alive j ≠ i within
+// r in increasing j (flocking_terms.cpp computes each pair's square roots and cosine once and sums the
+// same terms in the same order).
+void reference_lattice(const ControlView& view, const ControlParams& control, bool own_load, Eigen::Matrix2Xd& f_out,
+                       Eigen::Matrix2Xd& g_out) {
+  const SwarmState& s = view.state;
+  const int m = s.size();
+  const double eps = control.epsilon, r = view.fleet.comm_range_m;
+  const double r_sigma = sigma_norm(r, eps), d_sigma = sigma_norm(view.fleet.min_separation_m, eps);
+  f_out = g_out = Eigen::Matrix2Xd::Zero(2, m);
+  for (int i = 0; i < m; ++i) {
+    if (!s.alive[static_cast<std::size_t>(i)]) continue;
+    Eigen::Vector2d f = Eigen::Vector2d::Zero(), g = Eigen::Vector2d::Zero();
+    for (int j = 0; j < m; ++j) {
+      if (j == i || !s.alive[static_cast<std::size_t>(j)]) continue;
+      const Eigen::Vector2d z = s.positions_m.col(j) - s.positions_m.col(i);
+      if (z.squaredNorm() >= r * r) continue;
+      const double z_sigma = sigma_norm(z, eps);
+      const int load_of = own_load ? i : j;
+      const double weight = phi_alpha(z_sigma, d_sigma, r_sigma, control) +
+                            over_capacity_ramp(view.association.candidates[static_cast<std::size_t>(load_of)],
+                                               view.fleet.capacity, control);
+      f += weight * sigma_gradient(z, eps);
+      const double distance = std::sqrt(z.squaredNorm());
+      if (control.separation_barrier_mps2 > 0.0 && distance < view.fleet.min_separation_m) {
+        const Eigen::Vector2d unit = distance > 1e-9 ? Eigen::Vector2d(z / distance) : Eigen::Vector2d(j > i ? 1.0 : -1.0, 0.0);
+        f -= control.separation_barrier_mps2 * (view.fleet.min_separation_m / std::max(distance, 1e-3) - 1.0) * unit;
+      }
+      g += bump(z_sigma / r_sigma, control.bump_h) * (s.velocities_mps.col(j) - s.velocities_mps.col(i));
+    }
+    f_out.col(i) = f;
+    g_out.col(i) = g;
+  }
+}
+
+TEST(Lattice, EachUavsTermsAreTheOrderedPairScanInIncreasingNeighbourIndexBitForBit) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> coordinate(0.0, 900.0), speed(-12.0, 12.0);
+  std::uniform_int_distribution<int> load(0, 200);
+  for (int trial = 0; trial < 6; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const int m = 150;
+    Eigen::Matrix2Xd p(2, m);
+    for (int i = 0; i < m; ++i) p.col(i) = Eigen::Vector2d(coordinate(rng), trial % 2 ? 0.25 * coordinate(rng) : coordinate(rng));
+    p.col(7) = p.col(3);  // coincident
+    p.col(40) = p.col(41) + Eigen::Vector2d(1e-12, 0.0);
+    Frozen f = no_users(SwarmState::at_rest(p));
+    for (int i = 0; i < m; ++i) {
+      f.state.velocities_mps.col(i) = Eigen::Vector2d(speed(rng), speed(rng));
+      f.association.candidates[static_cast<std::size_t>(i)] = load(rng);
+      if (i % 17 == 5) f.state.alive[static_cast<std::size_t>(i)] = 0;
+    }
+    SwarmParams params;
+    params.fleet.capacity = 80;
+    params.control.separation_barrier_mps2 = trial < 4 ? 2.0 : 0.0;
+    const bool own_load = trial % 3 != 2;
+    const ControlView view{0.0, 0.0, f.users, f.state, f.association, f.qos, params.fleet, params.dynamics, params.radio, 1};
+    ControlTerms got;
+    got.reset(m);
+    lattice_and_consensus(view, params.control,
+                          {true, own_load ? OverCapacityReading::own_equation : OverCapacityReading::neighbour_text}, got);
+    Eigen::Matrix2Xd want_f, want_g;
+    reference_lattice(view, params.control, own_load, want_f, want_g);
+    for (int i = 0; i < m; ++i)
+      for (int axis = 0; axis < 2; ++axis) {
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got.lattice(axis, i)), std::bit_cast<std::uint64_t>(want_f(axis, i)))
+            << "UAV " << i << " axis " << axis;
+        EXPECT_EQ(std::bit_cast<std::uint64_t>(got.consensus(axis, i)), std::bit_cast<std::uint64_t>(want_g(axis, i)))
+            << "UAV " << i << " axis " << axis;
+      }
+    EXPECT_GT(want_f.norm(), 1.0);
+  }
 }
 
 TEST(Consensus, ConservesTotalMomentum) {

@@ -3,6 +3,7 @@
 #include "uav/spatial_grid.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -79,43 +80,61 @@ void lattice_and_consensus(const ControlView& view, const ControlParams& control
       ramp[static_cast<std::size_t>(i)] =
           over_capacity_ramp(view.association.candidates[static_cast<std::size_t>(i)], fleet.capacity, control);
   const bool own_load = options.over_capacity_reading == OverCapacityReading::own_equation;
-  // N_i from a spatial grid of the alive UAVs (spatial_grid.h): the candidates in the cells around q_i,
-  // sorted by index so that f_i and g_i sum their terms in the same order as a scan of every UAV.
+  // N_i from a spatial grid of the alive UAVs (spatial_grid.h). Each pair is evaluated once, by its
+  // lower-index UAV i, for both: its terms are odd in z = q_j − q_i (q_i − q_j = −(q_j − q_i) exactly,
+  // so ‖z‖_σ, ρ_h and φ are the same bits both ways and n_ji = −n_ij), and so the square roots, divisions
+  // and the bump's cosine are paid once per pair. The order of each UAV's sums is a scan of every UAV's:
+  // the UAVs take their turn in increasing index, so j receives the terms of its lower neighbours (from
+  // their turns, in increasing index) before its own turn adds those of its higher ones, in increasing
+  // index: the same bits as evaluating every ordered pair. The higher neighbours of i are marked from the
+  // grid's cells, then read off in index order (sorting each UAV's few hundred candidates cost more than
+  // the terms themselves; the marks span at most m flags per UAV).
   SpatialGrid grid;
   build_uav_grid(grid, s, std::max(lattice_range_m, 1.0), [](int) { return true; });
-  std::vector<int> near;
+  Eigen::Matrix2Xd f = Eigen::Matrix2Xd::Zero(2, m);
+  Eigen::Matrix2Xd g = Eigen::Matrix2Xd::Zero(2, m);
+  std::vector<std::uint8_t> near(static_cast<std::size_t>(m), 0);
   for (int i = 0; i < m; ++i) {
     if (!s.alive[static_cast<std::size_t>(i)]) continue;
-    Eigen::Vector2d f = Eigen::Vector2d::Zero();
-    Eigen::Vector2d g = Eigen::Vector2d::Zero();
-    near.clear();
-    grid.for_each_near(s.positions_m(0, i), s.positions_m(1, i), lattice_range_m,
-                       [&](int slot) { near.push_back(grid.ids()[static_cast<std::size_t>(slot)]); });
-    std::sort(near.begin(), near.end());
-    for (int j : near) {
-      if (j == i) continue;
+    int highest = -1;
+    grid.for_each_near(s.positions_m(0, i), s.positions_m(1, i), lattice_range_m, [&](int slot) {
+      const int j = grid.ids()[static_cast<std::size_t>(slot)];
+      if (j <= i) return;
+      near[static_cast<std::size_t>(j)] = 1;
+      highest = std::max(highest, j);
+    });
+    for (int j = i + 1; j <= highest; ++j) {
+      if (!near[static_cast<std::size_t>(j)]) continue;
+      near[static_cast<std::size_t>(j)] = 0;
       const Eigen::Vector2d z = s.positions_m.col(j) - s.positions_m.col(i);
       if (z.squaredNorm() >= range_sq) continue;  // N_i: neighbours within r
       const double z_sigma = sigma_norm(z, eps);
       const Eigen::Vector2d n_ij = sigma_gradient(z, eps);
-      // ρ_h(‖z‖_σ / r_α), once for φ_α's weight (phi_alpha's own product) and for g's a_ij: its cosine
-      // was a tenth of the paper reading's step at 300 UAVs.
+      const Eigen::Vector2d n_ji = -n_ij;
+      // ρ_h(‖z‖_σ / r_α), for φ_α (phi_alpha's own product) and for the consensus weight a_ij.
       const double a_ij = bump(z_sigma / r_sigma, control.bump_h);
-      double weight = a_ij * phi(z_sigma - d_sigma, control.a, control.b);
-      weight += ramp[static_cast<std::size_t>(own_load ? i : j)];
-      f += weight * n_ij;
+      const double phi_ij = a_ij * phi(z_sigma - d_sigma, control.a, control.b);
+      f.col(i) += (phi_ij + ramp[static_cast<std::size_t>(own_load ? i : j)]) * n_ij;
+      f.col(j) += (phi_ij + ramp[static_cast<std::size_t>(own_load ? j : i)]) * n_ji;
       const double distance = std::sqrt(z.squaredNorm());
       if (control.separation_barrier_mps2 > 0.0 && distance < fleet.min_separation_m) {
         // Exactly coincident UAVs have no direction between them: split them along x by index, which
         // keeps the pair's forces equal and opposite.
-        const Eigen::Vector2d unit = distance > 1e-9 ? Eigen::Vector2d(z / distance) : Eigen::Vector2d(j > i ? 1.0 : -1.0, 0.0);
+        const bool apart = distance > 1e-9;
+        const Eigen::Vector2d unit_ij = apart ? Eigen::Vector2d(z / distance) : Eigen::Vector2d(1.0, 0.0);
+        const Eigen::Vector2d unit_ji = apart ? Eigen::Vector2d(-unit_ij) : Eigen::Vector2d(-1.0, 0.0);
         const double excess = fleet.min_separation_m / std::max(distance, 1e-3) - 1.0;
-        f -= control.separation_barrier_mps2 * excess * unit;
+        f.col(i) -= control.separation_barrier_mps2 * excess * unit_ij;
+        f.col(j) -= control.separation_barrier_mps2 * excess * unit_ji;
       }
-      g += a_ij * (s.velocities_mps.col(j) - s.velocities_mps.col(i));
+      g.col(i) += a_ij * (s.velocities_mps.col(j) - s.velocities_mps.col(i));
+      g.col(j) += a_ij * (s.velocities_mps.col(i) - s.velocities_mps.col(j));
     }
-    out.lattice.col(i) = f;
-    out.consensus.col(i) = g;
+  }
+  for (int i = 0; i < m; ++i) {
+    if (!s.alive[static_cast<std::size_t>(i)]) continue;
+    out.lattice.col(i) = f.col(i);
+    out.consensus.col(i) = g.col(i);
   }
 }
 
