@@ -20,7 +20,8 @@ TEST(RadixSort, GivesTheOrderOfAStableComparisonSortOnKeysWithTiesInEveryByte) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 40; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
-    const std::size_t n = trial < 4 ? static_cast<std::size_t>(trial) : 1 + rng() % 5000;
+    // Empty and tiny, around kRadixSortMinimum (below it: a comparison sort), and beyond.
+    const std::size_t n = trial < 4 ? static_cast<std::size_t>(trial) : trial < 16 ? 1 + rng() % 1000 : 500 + rng() % 5000;
     // Keys that differ only in some bytes (the others constant: those passes are skipped), drawn from
     // few values (ties the sort must keep in input order), or anything.
     const std::uint64_t varying_bytes = rng();

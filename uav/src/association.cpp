@@ -46,7 +46,7 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   }
   detail::radix_sort_stable(keys, left_out, key_scratch, user_scratch);
   if (left_out.empty()) return;
-  // The alive UAVs with room, in a spatial grid, and, once per bin of left-out users (squares of r/16),
+  // The alive UAVs with room, in a spatial grid, and, once per bin of left-out users (squares of r/16 or r/4),
   // the list of those within range of the bin's square, nearest to its centre first. A user scans its
   // bin's list, skipping the UAVs that filled since, and stops once every later UAV is provably farther
   // than the best found: the UAV a scan of every UAV with room gives (least squared distance within
@@ -95,8 +95,11 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     y0 = std::min(y0, left_y[a]);
     y1 = std::max(y1, left_y[a]);
   }
-  // Left-out users are within range of a UAV, so finite; their bins grow while too many.
-  const detail::BinLayout layout(x0, y0, x1, y1, static_cast<int>(left_out.size()), std::max(range_m / 16.0, 1.0));
+  // Left-out users are within range of a UAV, so finite; their bins grow while too many. Squares of r/16
+  // where thousands are left out (a user then visits ~4 UAVs instead of ~11 at r/4, measured on the city
+  // benchmark's 17,000), of r/4 below that, where the squares' lists would cost more than they save.
+  const double side_m = range_m / (count >= 2048 ? 16.0 : 4.0);
+  const detail::BinLayout layout(x0, y0, x1, y1, static_cast<int>(left_out.size()), std::max(side_m, 1.0));
   const double side = layout.side_m();
   std::vector<int> bin_of_cell(layout.bins(), -1);
   std::vector<Bin> bins;

@@ -6,6 +6,7 @@
 // exact: pairs of equal keys keep their input order, so an input in increasing value order comes out
 // sorted by (key, value), the order a comparison sort on that pair gives.
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstddef>
@@ -22,6 +23,9 @@ namespace uav::detail {
   return value == 0.0 ? 0u : std::bit_cast<std::uint64_t>(value);
 }
 
+/// Below this many pairs radix_sort_stable sorts by comparisons (the same order).
+inline constexpr std::size_t kRadixSortMinimum = 512;
+
 /// Sorts `keys` increasing and permutes `values` alike, stably; `key_scratch` and `value_scratch` are
 /// buffers it may resize (kept by the caller: no allocation in steady state).
 template <typename Value>
@@ -29,6 +33,21 @@ void radix_sort_stable(std::vector<std::uint64_t>& keys, std::vector<Value>& val
                        std::vector<std::uint64_t>& key_scratch, std::vector<Value>& value_scratch) {
   const std::size_t n = keys.size();
   if (n < 2) return;
+  if (n < kRadixSortMinimum) {
+    // Few pairs: the eight histograms would cost more than a comparison sort of (key, input position).
+    std::vector<std::pair<std::uint64_t, std::size_t>> order(n);
+    for (std::size_t a = 0; a < n; ++a) order[a] = {keys[a], a};
+    std::sort(order.begin(), order.end());
+    key_scratch.resize(n);
+    value_scratch.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      key_scratch[a] = order[a].first;
+      value_scratch[a] = values[order[a].second];
+    }
+    keys.swap(key_scratch);
+    values.swap(value_scratch);
+    return;
+  }
   std::array<std::array<std::size_t, 256>, 8> counts{};
   for (const std::uint64_t key : keys)
     for (int digit = 0; digit < 8; ++digit) ++counts[static_cast<std::size_t>(digit)][(key >> (8 * digit)) & 0xffu];

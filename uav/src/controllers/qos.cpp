@@ -198,6 +198,12 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     std::vector<int> reached;               // lists, in first-reach order
     std::vector<std::size_t> block_start;   // each one's block in the sums
     std::vector<double> sum_x, sum_y, sum_count;
+    const std::size_t at_most = std::min(candidates.entries(), static_cast<std::size_t>(end - begin) * candidates.longest());
+    reached.reserve(static_cast<std::size_t>(std::min(candidates.lists(), end - begin)));
+    block_start.reserve(reached.capacity());
+    sum_x.reserve(at_most);
+    sum_y.reserve(at_most);
+    sum_count.reserve(at_most);
     for (int k = begin; k < end; ++k) {
       const auto u = static_cast<std::size_t>(k);
       const Eigen::Vector2d x = user_at_m.col(k);

@@ -24,6 +24,7 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
   found_.clear();
   lists_.clear();
   longest_ = 0;
+  entries_ = 0;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   int pushing = 0;
   for (int k = 0; k < n; ++k) {
@@ -82,6 +83,7 @@ void RepulsionCandidates::build(const Eigen::Matrix2Xd& user_at_m, const std::ve
         list.channel_d.push_back(on);
       }
       longest_ = std::max(longest_, list.id.size());
+      entries_ += list.id.size();
     }
     list_of_user_[static_cast<std::size_t>(k)] = list_index;
   }

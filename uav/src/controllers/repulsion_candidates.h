@@ -48,8 +48,9 @@ class RepulsionCandidates {
   /// The index of user k's list (k a pushing user of the last build), in [0, lists()), and that list.
   [[nodiscard]] int list_of(int k) const;
   [[nodiscard]] const CandidateList& list(int l) const { return lists_[static_cast<std::size_t>(l)]; }
-  /// Number of lists of the last build.
+  /// Number of lists of the last build, and their candidates in all (scratch sizes).
   [[nodiscard]] int lists() const { return static_cast<int>(lists_.size()); }
+  [[nodiscard]] std::size_t entries() const { return entries_; }
 
   /// The longest list [-] (scratch sizes).
   [[nodiscard]] std::size_t longest() const { return longest_; }
@@ -64,6 +65,7 @@ class RepulsionCandidates {
   std::vector<BinUavs> found_;
   std::vector<CandidateList> lists_;
   std::size_t longest_ = 0;
+  std::size_t entries_ = 0;
 };
 
 /// For each candidate c of `list`, the repulsion term of the user at (x, y) [m] on it, as qos.cpp's
