@@ -27,7 +27,8 @@ namespace uav::detail {
 inline constexpr std::size_t kRadixSortMinimum = 512;
 
 /// Sorts `keys` increasing and permutes `values` alike, stably; `key_scratch` and `value_scratch` are
-/// buffers it may resize (kept by the caller: no allocation in steady state).
+/// buffers it may resize (a caller that keeps them across calls reuses their storage), and on return
+/// may hold the inputs' old storage.
 template <typename Value>
 void radix_sort_stable(std::vector<std::uint64_t>& keys, std::vector<Value>& values,
                        std::vector<std::uint64_t>& key_scratch, std::vector<Value>& value_scratch) {
