@@ -8,6 +8,8 @@ endif()
 # timed, the figures of "A packed group that starts inside d".
 add_executable(packed_recovery ${CMAKE_CURRENT_SOURCE_DIR}/packed_recovery.cpp)
 target_link_libraries(packed_recovery PRIVATE uav uavcosim_warnings)
+# The packed swarm of the constraint filter's tests (tests/fixtures/packed_swarm.h): the same geometry.
+target_include_directories(packed_recovery PRIVATE ${PROJECT_SOURCE_DIR}/tests/fixtures)
 
 # The libsumo floor (sumo_floor.cpp): a bare loop that steps a .sumocfg and reads every person, for
 # scripts/bench-cosim.py. Only where the co-simulation (and so SUMO) is built.

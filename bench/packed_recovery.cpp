@@ -14,6 +14,8 @@
 #include "uav/dynamics.h"
 #include "uav/metrics.h"
 
+#include "packed_swarm.h"
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -54,22 +56,7 @@ int main(int argc, char** argv) {
   }
   if (n < 1 || n > 100 || !(spacing_m > 0.0) || steps < 1) return usage();
 
-  std::vector<Eigen::Vector2d> points;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) points.emplace_back(i * spacing_m, j * spacing_m);
-  if (ring) {
-    const double lo = -100.5, hi = (n - 1) * spacing_m + 100.5;
-    const int per_side = static_cast<int>(std::ceil((hi - lo) / 100.5));
-    const double step_m = (hi - lo) / per_side;
-    for (int t = 0; t < per_side; ++t) {
-      points.emplace_back(lo + t * step_m, lo);
-      points.emplace_back(hi - t * step_m, hi);
-      points.emplace_back(lo, hi - t * step_m);
-      points.emplace_back(hi, lo + t * step_m);
-    }
-  }
-  Eigen::Matrix2Xd positions(2, static_cast<Eigen::Index>(points.size()));
-  for (std::size_t k = 0; k < points.size(); ++k) positions.col(static_cast<Eigen::Index>(k)) = points[k];
+  const Eigen::Matrix2Xd positions = uav::testing::packed_grid_positions(n, spacing_m, ring);
   uav::SwarmState state = uav::SwarmState::at_rest(positions);
   const int m = state.size();
   const Eigen::Vector2d centre(0.5 * (n - 1) * spacing_m, 0.5 * (n - 1) * spacing_m);

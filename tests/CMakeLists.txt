@@ -15,8 +15,10 @@ file(GLOB_RECURSE uav_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(uav_tests ${uav_test_sources})
 target_link_libraries(uav_tests PRIVATE uav GTest::gtest_main uavcosim_warnings)
 uavcosim_precompile(uav_tests <gtest/gtest.h> <Eigen/Core> <vector>)
-# uav/src too: a few internal pieces (the qos controller's repulsion candidates) are tested on their own.
-target_include_directories(uav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/uav ${PROJECT_SOURCE_DIR}/uav/src)
+# uav/src too: a few internal pieces (the qos controller's repulsion candidates) are tested on their own;
+# tests/fixtures for the packed swarm the constraint tests share with bench/packed_recovery.
+target_include_directories(uav_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/uav ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
+                           ${PROJECT_SOURCE_DIR}/uav/src)
 gtest_discover_tests(uav_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 if(UAVCOSIM_BUILD_COSIM)

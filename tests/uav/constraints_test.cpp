@@ -4,6 +4,7 @@
 #include "uav/failures.h"
 #include "uav/metrics.h"
 
+#include "packed_swarm.h"
 #include "test_support.h"
 
 #include <gtest/gtest.h>
@@ -202,12 +203,7 @@ TEST(ConstraintFilter, CoincidentUavsAtRestArePushedApart) {
 }
 
 // An n × n grid `spacing_m` apart at rest, its corner at the origin.
-SwarmState packed_grid(int n, double spacing_m) {
-  Eigen::Matrix2Xd p(2, n * n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) p.col(i * n + j) = Eigen::Vector2d(i * spacing_m, j * spacing_m);
-  return SwarmState::at_rest(p);
-}
+SwarmState packed_grid(int n, double spacing_m) { return SwarmState::at_rest(packed_grid_positions(n, spacing_m)); }
 
 // A packed group used to be a fixed point: the passes chased targets no input reaches, left some pair
 // closer than now, the check braked it, and braking from rest is rest (docs/model.md, "A packed group").
@@ -246,23 +242,7 @@ TEST(ConstraintFilter, APackedGridAtRestSeparatesToDAtItsExpansionsClosedFormPac
 // the expansion pushes the ring out and the backhaul stays connected throughout.
 TEST(ConstraintFilter, APackedGroupInsideARingAtDSeparatesAndStaysConnected) {
   const DynamicsParams limits;
-  std::vector<Eigen::Vector2d> points;
-  const int n = 4;
-  const double spacing_m = 33.0;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) points.emplace_back(i * spacing_m, j * spacing_m);
-  const double lo = -100.5, hi = (n - 1) * spacing_m + 100.5;
-  const int per_side = static_cast<int>(std::ceil((hi - lo) / 100.5));
-  const double step_m = (hi - lo) / per_side;
-  for (int t = 0; t < per_side; ++t) {
-    points.emplace_back(lo + t * step_m, lo);
-    points.emplace_back(hi - t * step_m, hi);
-    points.emplace_back(lo, hi - t * step_m);
-    points.emplace_back(hi, lo + t * step_m);
-  }
-  Eigen::Matrix2Xd p(2, static_cast<Eigen::Index>(points.size()));
-  for (std::size_t k = 0; k < points.size(); ++k) p.col(static_cast<Eigen::Index>(k)) = points[k];
-  SwarmState state = SwarmState::at_rest(p);
+  SwarmState state = SwarmState::at_rest(packed_grid_positions(4, 33.0, /*ring=*/true));
   ASSERT_TRUE(backhaul_connected(state, 300.0));
   const Nominal hover = [](const SwarmState& s) { return Eigen::Matrix2Xd::Zero(2, s.size()).eval(); };
   ConstraintFilter filter(both_on());
