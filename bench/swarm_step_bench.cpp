@@ -4,6 +4,7 @@
 // the harness only, our code is built -O3 -DNDEBUG (Release).
 
 #include "uav/approximate_interference.h"
+#include "uav/placement.h"
 #include "uav/swarm.h"
 
 #include <benchmark/benchmark.h>
@@ -217,3 +218,28 @@ BENCHMARK(BM_SwarmStepApproximate)
     ->ArgsProduct({{100000}, {1000}, {0}, {0, 1}, {10, 50}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+namespace {
+
+// One re-plan of the centralised kmeans reference (placement.h: the capacity-constrained clustering, the
+// minimum-travel assignment, the channels) on the scene as made, at city scale, on one thread and on
+// every core (threads 0): the controller's cost every control.replan_interval_s.
+void BM_KmeansPlan(benchmark::State& bench) {
+  const int users = static_cast<int>(bench.range(0));
+  const int uavs = static_cast<int>(bench.range(1));
+  Scene scene = make_scene(users, uavs);
+  uav::FleetParams fleet;
+  fleet.capacity = std::max(80, 2 * users / uavs);
+  for (auto _ : bench) {
+    const uav::Placement plan = uav::plan_kmeans(scene.users, scene.state, fleet, 8, static_cast<int>(bench.range(2)));
+    benchmark::DoNotOptimize(plan.targets_m.data());
+  }
+}
+BENCHMARK(BM_KmeansPlan)
+    ->ArgNames({"users", "uavs", "threads"})
+    ->Args({20000, 300, 1})
+    ->Args({20000, 300, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace

@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
+#include <string>
+#include <tuple>
 #include <numeric>
 #include <random>
 
@@ -63,6 +66,108 @@ TEST(CapacityKmeans, NoClusterHoldsMoreThanTheCapacityAndTheRestStayOut) {
   Users two;
   add_group(two, 0.0, 0.0, 2, P);
   EXPECT_EQ(capacity_kmeans(two, 5, 10).centres_m.cols(), 2);
+}
+
+// The documented algorithm written plainly (placement.h): the farthest-point start by scans, then Lloyd
+// iterations whose assignment sorts every (d², user, centre) pair and takes them in that order while the
+// user is unassigned and the centre has room; centres to their users' means; stop when an assignment
+// repeats.
+Clustering reference_capacity_kmeans(const Users& users, int k, int capacity, int max_iterations) {
+  const Eigen::Matrix2Xd& p = users.positions_m;
+  const int n = static_cast<int>(p.cols());
+  k = std::min(k, n);
+  auto d2 = [&](int u, const Eigen::Matrix2Xd& c, int j) {
+    const double dx = p(0, u) - c(0, j), dy = p(1, u) - c(1, j);
+    return dx * dx + dy * dy;
+  };
+  Clustering out;
+  out.centres_m.resize(2, k);
+  const Eigen::Vector2d centroid = p.rowwise().mean();
+  int first = 0;
+  for (int u = 1; u < n; ++u)
+    if ((p.col(u) - centroid).squaredNorm() < (p.col(first) - centroid).squaredNorm()) first = u;
+  out.centres_m.col(0) = p.col(first);
+  for (int c = 1; c < k; ++c) {
+    int farthest = 0;
+    double farthest_d2 = -1.0;
+    for (int u = 0; u < n; ++u) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < c; ++j) nearest = std::min(nearest, d2(u, out.centres_m, j));
+      if (nearest > farthest_d2) {
+        farthest_d2 = nearest;
+        farthest = u;
+      }
+    }
+    out.centres_m.col(c) = p.col(farthest);
+  }
+  std::vector<int> previous;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
+    std::vector<std::tuple<double, int, int>> pairs;
+    for (int u = 0; u < n; ++u)
+      for (int j = 0; j < k; ++j) pairs.emplace_back(d2(u, out.centres_m, j), u, j);
+    std::sort(pairs.begin(), pairs.end());
+    out.cluster_of_user.assign(static_cast<std::size_t>(n), -1);
+    out.sizes.assign(static_cast<std::size_t>(k), 0);
+    for (const auto& [distance_sq, u, j] : pairs) {
+      auto& size = out.sizes[static_cast<std::size_t>(j)];
+      if (out.cluster_of_user[static_cast<std::size_t>(u)] >= 0 || size >= capacity) continue;
+      out.cluster_of_user[static_cast<std::size_t>(u)] = j;
+      ++size;
+    }
+    Eigen::Matrix2Xd sums = Eigen::Matrix2Xd::Zero(2, k);
+    for (int u = 0; u < n; ++u)
+      if (const int c = out.cluster_of_user[static_cast<std::size_t>(u)]; c >= 0) sums.col(c) += p.col(u);
+    for (int c = 0; c < k; ++c)
+      if (out.sizes[static_cast<std::size_t>(c)] > 0) out.centres_m.col(c) = sums.col(c) / out.sizes[static_cast<std::size_t>(c)];
+    if (out.cluster_of_user == previous) break;
+    previous = out.cluster_of_user;
+  }
+  return out;
+}
+
+// The heap-and-grid assignment with its sorted first keys (placement.cpp) gives the sorted-pairs
+// algorithm's clusters bit for bit, for every thread count: on a street crowd with capacity binding (users
+// left out, keys recomputed as centres fill), on users standing on a 5 m lattice and on shared spots (d²
+// ties broken by user, then centre), and on groups far apart; more than 2,048 users, so the first keys
+// are computed over several chunks.
+TEST(CapacityKmeans, EqualsTheSortedPairsAlgorithmBitForBitForEveryThreadCount) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> along(0.0, 1500.0), across(-15.0, 15.0), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> lattice(0, 60);
+  Users users;
+  const int n = 3000;
+  users.positions_m.resize(2, n);
+  for (int u = 0; u < n; ++u) {
+    Eigen::Vector2d at(along(rng), across(rng));
+    const double kind = unit(rng);
+    if (kind < 0.25) at = Eigen::Vector2d(5.0 * lattice(rng), 5.0 * (lattice(rng) % 6));  // the lattice
+    else if (kind < 0.35) at = Eigen::Vector2d(200.0 * (u % 4), 3.0);                     // four shared spots
+    else if (kind < 0.45) at += Eigen::Vector2d(8000.0, 3000.0);                           // a far group
+    users.positions_m.col(u) = at;
+    users.classes.push_back(R);
+    users.target_rate_mbps.push_back(10.0);
+  }
+  struct Case {
+    int k, capacity;
+  };
+  for (const Case c : {Case{40, 60}, Case{40, 200}, Case{15, 150}}) {
+    const Clustering expected = reference_capacity_kmeans(users, c.k, c.capacity, 12);
+    if (c.k * c.capacity < n) {
+      ASSERT_EQ(std::count(expected.cluster_of_user.begin(), expected.cluster_of_user.end(), -1), n - c.k * c.capacity);
+    }
+    for (const int threads : {1, 2, 3}) {
+      SCOPED_TRACE("k " + std::to_string(c.k) + ", capacity " + std::to_string(c.capacity) + ", threads " +
+                   std::to_string(threads));
+      const Clustering got = capacity_kmeans(users, c.k, c.capacity, 12, threads);
+      EXPECT_EQ(got.cluster_of_user, expected.cluster_of_user);
+      EXPECT_EQ(got.sizes, expected.sizes);
+      ASSERT_EQ(got.centres_m.cols(), expected.centres_m.cols());
+      for (Eigen::Index j = 0; j < got.centres_m.cols(); ++j) {
+        EXPECT_EQ(got.centres_m(0, j), expected.centres_m(0, j)) << "centre " << j;
+        EXPECT_EQ(got.centres_m(1, j), expected.centres_m(1, j)) << "centre " << j;
+      }
+    }
+  }
 }
 
 TEST(MinCostAssignment, FindsTheOptimumOfSquareAndRectangularProblems) {

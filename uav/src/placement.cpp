@@ -5,9 +5,13 @@
 
 #include "uav/spatial_grid.h"
 
+#include "parallel.h"
+#include "radix_sort.h"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <numeric>
@@ -19,20 +23,32 @@ namespace {
 
 // Farthest-point start: the user nearest the crowd's centroid, then repeatedly the user farthest from
 // every centre chosen so far (lowest index on ties). Deterministic, and it spreads the start over
-// well-separated groups, which a random start does not guarantee.
+// well-separated groups, which a random start does not guarantee. k passes over the users, each a loop
+// over contiguous arrays the compiler vectorises (dx·dx + dy·dy, as Eigen's squaredNorm sums it).
 Eigen::Matrix2Xd farthest_point_start(const Eigen::Matrix2Xd& p, int k) {
-  const int n = static_cast<int>(p.cols());
+  const auto n = static_cast<std::size_t>(p.cols());
   Eigen::Matrix2Xd centres(2, k);
   const Eigen::Vector2d centroid = p.rowwise().mean();
   Eigen::Index first = 0;
   (p.colwise() - centroid).colwise().squaredNorm().minCoeff(&first);
   centres.col(0) = p.col(first);
-  Eigen::VectorXd nearest = (p.colwise() - centres.col(0)).colwise().squaredNorm().transpose();
+  std::vector<double> xs(n), ys(n), nearest(n);
+  for (std::size_t u = 0; u < n; ++u) {
+    xs[u] = p(0, static_cast<Eigen::Index>(u));
+    ys[u] = p(1, static_cast<Eigen::Index>(u));
+    const double dx = xs[u] - centres(0, 0), dy = ys[u] - centres(1, 0);
+    nearest[u] = dx * dx + dy * dy;
+  }
   for (int c = 1; c < k; ++c) {
-    Eigen::Index next = 0;
-    nearest.maxCoeff(&next);
+    // The first index of the largest value, as Eigen's maxCoeff gives.
+    const double largest = *std::max_element(nearest.begin(), nearest.end());
+    const auto next = static_cast<Eigen::Index>(std::find(nearest.begin(), nearest.end(), largest) - nearest.begin());
     centres.col(c) = p.col(next);
-    for (int u = 0; u < n; ++u) nearest(u) = std::min(nearest(u), (p.col(u) - centres.col(c)).squaredNorm());
+    const double cx = centres(0, c), cy = centres(1, c);
+    for (std::size_t u = 0; u < n; ++u) {
+      const double dx = xs[u] - cx, dy = ys[u] - cy;
+      nearest[u] = std::min(nearest[u], dx * dx + dy * dy);
+    }
   }
   return centres;
 }
@@ -40,15 +56,25 @@ Eigen::Matrix2Xd farthest_point_start(const Eigen::Matrix2Xd& p, int k) {
 // Every user its nearest centre that still has room, the (user, centre) pairs taken in order of distance
 // (ties: lower user, then lower centre).
 //
-// Done without sorting all n·k pairs (6 M at 20,000 users and 300 UAVs, most of a re-plan): a heap holds,
-// for each unassigned user, its nearest centre among those that had room when it was computed, keyed
-// (d², user, centre). Centres only ever fill, so that key is a lower bound of the user's pair with its
-// nearest centre that has room now; when the least key's centre still has room, it is that pair and the
-// least of all pairs still allowed, exactly the pair the sorted list reaches next; when it has filled,
-// the user's key is recomputed. The nearest centre comes from a spatial grid that drops full centres
-// (spatial_grid.h: least d², ties to the lower index, as a scan of the centres in order gives).
-void assign_with_capacity(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& centres, int capacity,
-                          std::vector<int>& cluster_of_user, std::vector<int>& sizes) {
+// Done without sorting all n·k pairs (6 M at 20,000 users and 300 UAVs): each user's key is its nearest
+// centre among those that had room when the key was computed, (d², user, centre). Centres only ever
+// fill, so a key is a lower bound of the user's pair with its nearest centre that has room now; when the
+// least key's centre still has room, it is that pair and the least of all pairs still allowed, exactly the
+// pair the sorted list reaches next; when it has filled, the user's key is recomputed. The first keys
+// (every centre has room) are computed over chunks of users on `threads` threads and sorted once by a
+// stable radix sort on d² (users enter in index order, so equal d² stay in user order); keys recomputed
+// later go to a heap, and each pick takes the lesser of the sorted list's next key and the heap's least.
+// So the keys are taken in the order one heap of them all gives (each user has one key at a time: keys
+// never tie), whatever the thread count. The nearest centre comes from a spatial grid that drops full
+// centres (spatial_grid.h: least d², ties to the lower index, as a scan of the centres in order gives).
+struct AssignScratch {
+  std::vector<std::uint64_t> keys, key_scratch;
+  std::vector<int> users, user_scratch, centre_of;
+  std::vector<double> d2_of;
+};
+
+void assign_with_capacity(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& centres, int capacity, int threads,
+                          AssignScratch& scratch, std::vector<int>& cluster_of_user, std::vector<int>& sizes) {
   const int n = static_cast<int>(p.cols()), k = static_cast<int>(centres.cols());
   cluster_of_user.assign(static_cast<std::size_t>(n), -1);
   sizes.assign(static_cast<std::size_t>(k), 0);
@@ -66,9 +92,11 @@ void assign_with_capacity(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& cen
     hi_y = std::max(hi_y, ys[a]);
   }
   SpatialGrid grid;
-  // The largest cell: the centres' extent (the grid picks a few centres a cell below it).
+  // The largest cell a quarter of the centres' extent: the grid then sizes its cells at the centres'
+  // density (a few a cell) down to 1/64 of the extent, so that a query at 300 centres visits about twenty
+  // (the full extent's 1/16 floor made it sixty: 120 against 75 ns a user at 20,000 / 300).
   const double extent = std::max({hi_x - lo_x, hi_y - lo_y, 1.0});
-  grid.build(xs, ys, ids, std::isfinite(extent) ? extent : 1.0);
+  grid.build(xs, ys, ids, std::isfinite(extent) ? extent / 4.0 : 1.0);
   struct Key {
     double d2;
     int user, centre;
@@ -84,19 +112,47 @@ void assign_with_capacity(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& cen
     key = {d2, u, grid.ids()[static_cast<std::size_t>(slot)]};
     return true;
   };
-  std::vector<Key> heap;
-  heap.reserve(static_cast<std::size_t>(n));
+
+  // The first keys, chunk by chunk (a user without a finite position has none).
+  scratch.centre_of.assign(static_cast<std::size_t>(n), -1);
+  scratch.d2_of.resize(static_cast<std::size_t>(n));
+  detail::for_each_chunk(n, threads, [&](int, int begin, int end) {
+    for (int u = begin; u < end; ++u) {
+      Key key{};
+      if (!nearest(u, key)) continue;
+      scratch.centre_of[static_cast<std::size_t>(u)] = key.centre;
+      scratch.d2_of[static_cast<std::size_t>(u)] = key.d2;
+    }
+  });
+  scratch.keys.clear();
+  scratch.users.clear();
   for (int u = 0; u < n; ++u) {
-    Key key{};
-    if (nearest(u, key)) heap.push_back(key);
+    if (scratch.centre_of[static_cast<std::size_t>(u)] < 0) continue;
+    scratch.keys.push_back(detail::nonnegative_double_key(scratch.d2_of[static_cast<std::size_t>(u)]));
+    scratch.users.push_back(u);
   }
-  std::make_heap(heap.begin(), heap.end(), std::greater<>());
+  detail::radix_sort_stable(scratch.keys, scratch.users, scratch.key_scratch, scratch.user_scratch);
+
+  std::vector<Key> heap;  // the recomputed keys
+  std::size_t next = 0;   // the sorted list's next key
   int assigned = 0;
   const int can_assign = std::min(n, k * capacity);
-  while (!heap.empty() && assigned < can_assign) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-    Key key = heap.back();
-    heap.pop_back();
+  while (assigned < can_assign) {
+    Key key{};
+    if (next < scratch.users.size()) {
+      const int u = scratch.users[next];
+      key = {scratch.d2_of[static_cast<std::size_t>(u)], u, scratch.centre_of[static_cast<std::size_t>(u)]};
+    }
+    const bool from_list = next < scratch.users.size() && (heap.empty() || heap.front() > key);
+    if (from_list) {
+      ++next;
+    } else if (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+      key = heap.back();
+      heap.pop_back();
+    } else {
+      break;
+    }
     auto& size = sizes[static_cast<std::size_t>(key.centre)];
     if (size >= capacity) {  // filled since: the user's nearest centre with room now
       if (nearest(key.user, key)) {
@@ -121,7 +177,7 @@ void assign_with_capacity(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& cen
 
 }  // namespace
 
-Clustering capacity_kmeans(const Users& users, int k, int capacity, int max_iterations) {
+Clustering capacity_kmeans(const Users& users, int k, int capacity, int max_iterations, int threads) {
   if (k < 1 || capacity < 1 || max_iterations < 1)
     throw std::invalid_argument("capacity_kmeans: k, capacity and max_iterations must be >= 1");
   const Eigen::Matrix2Xd& p = users.positions_m;
@@ -134,8 +190,9 @@ Clustering capacity_kmeans(const Users& users, int k, int capacity, int max_iter
   k = std::min(k, n);
   out.centres_m = farthest_point_start(p, k);
   std::vector<int> previous;
+  AssignScratch scratch;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
-    assign_with_capacity(p, out.centres_m, capacity, out.cluster_of_user, out.sizes);
+    assign_with_capacity(p, out.centres_m, capacity, threads, scratch, out.cluster_of_user, out.sizes);
     // Centres move to the mean of their users; a centre that lost all keeps its place.
     Eigen::Matrix2Xd sums = Eigen::Matrix2Xd::Zero(2, k);
     for (int u = 0; u < n; ++u)
@@ -212,7 +269,7 @@ std::vector<int> min_cost_assignment(const Eigen::MatrixXd& cost) {
   return out;
 }
 
-Placement plan_kmeans(const Users& users, const SwarmState& state, const FleetParams& fleet, int channels) {
+Placement plan_kmeans(const Users& users, const SwarmState& state, const FleetParams& fleet, int channels, int threads) {
   if (users.size() == 0) throw std::invalid_argument("plan_kmeans: no users to place UAVs over");
   if (channels < 1) throw std::invalid_argument("plan_kmeans: channels must be >= 1");
   const int m = state.size();
@@ -224,7 +281,7 @@ Placement plan_kmeans(const Users& users, const SwarmState& state, const FleetPa
   plan.channels = state.channels;
   plan.cluster_of_uav.assign(static_cast<std::size_t>(m), -1);
   if (alive.empty()) return plan;
-  plan.clustering = capacity_kmeans(users, static_cast<int>(alive.size()), fleet.capacity);
+  plan.clustering = capacity_kmeans(users, static_cast<int>(alive.size()), fleet.capacity, 50, threads);
   const Eigen::Matrix2Xd& centres = plan.clustering.centres_m;
   const auto k = centres.cols();
 

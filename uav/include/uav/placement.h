@@ -36,8 +36,10 @@ struct Clustering {
 };
 
 /// Clusters `users` into min(k, n) clusters of at most `capacity` users each (k ≥ 1, capacity ≥ 1).
-/// Deterministic: the same users in the same order give the same clusters.
-[[nodiscard]] Clustering capacity_kmeans(const Users& users, int k, int capacity, int max_iterations = 50);
+/// Deterministic: the same users in the same order give the same clusters, for every `threads` (worker
+/// threads of the assignment steps' nearest-centre queries, 0: one per core).
+[[nodiscard]] Clustering capacity_kmeans(const Users& users, int k, int capacity, int max_iterations = 50,
+                                         int threads = 1);
 
 /// The assignment of rows to columns of `cost` (r x c) with the least total cost: for each row, its
 /// column, or −1 when r > c left the row out. Every column gets a row when r ≥ c. O(max(r, c)³).
@@ -51,7 +53,9 @@ struct Placement {
   Clustering clustering;
 };
 
-/// Plans the kmeans reference for the alive UAVs of `state` and `users` (n ≥ 1), with `channels` = K.
-[[nodiscard]] Placement plan_kmeans(const Users& users, const SwarmState& state, const FleetParams& fleet, int channels);
+/// Plans the kmeans reference for the alive UAVs of `state` and `users` (n ≥ 1), with `channels` = K, on
+/// `threads` worker threads (0: one per core; the plan does not depend on it).
+[[nodiscard]] Placement plan_kmeans(const Users& users, const SwarmState& state, const FleetParams& fleet, int channels,
+                                    int threads = 1);
 
 }  // namespace uav

@@ -23,9 +23,9 @@ void KmeansController::choose_channels(const ControlView& view, std::vector<Chan
   if (view.users.predicted_positions_m.cols() > 0) {
     Users ahead = view.users;
     ahead.positions_m = view.users.predicted_positions_m;
-    placement_ = plan_kmeans(ahead, state, view.fleet, view.radio.channels);
+    placement_ = plan_kmeans(ahead, state, view.fleet, view.radio.channels, view.threads);
   } else {
-    placement_ = plan_kmeans(view.users, state, view.fleet, view.radio.channels);
+    placement_ = plan_kmeans(view.users, state, view.fleet, view.radio.channels, view.threads);
   }
   next_replan_s_ = view.time_s + params_.replan_interval_s;
   placement_alive_ = alive;
