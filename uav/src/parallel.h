@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <thread>
-#include <vector>
 
 namespace uav::detail {
 
@@ -16,18 +16,26 @@ inline constexpr int user_chunk = 2048;
 
 inline int chunk_count(int n) { return (n + user_chunk - 1) / user_chunk; }
 
-/// Runs run(worker) for worker = 0 … threads − 1, worker 0 on the calling thread, the others each on a
-/// thread of its own; returns when all have.
+/// Runs call(context, worker) on the calling thread as worker 0 and on up to `threads` − 1 helper threads
+/// of the calling thread's pool (started on first use and kept, asleep between calls), each helper with a
+/// worker number of its own in [1, threads); returns once every call that started has returned, and
+/// rethrows the exception of worker 0's call, else the first of a helper's.
+/// A helper starts a call only while worker 0's has not returned and the job is still open: one that
+/// wakes late (its core busy with SUMO's thread, say) finds it closed and does nothing, and the caller
+/// does not wait for it. So callers must hand out work dynamically (as for_each_chunk and for_each_task
+/// do), never assume that every worker runs. Why a pool: a thread started for each call, and joined, held
+/// the caller until the new thread was scheduled, up to a scheduler slice when both cores were busy
+/// (association's queries took 1.2–1.5 ms on two threads in the co-simulation, 0.4 ms on one).
+void run_on_pool(int threads, void (*call)(void*, int), void* context);
+
+/// run(worker) as run_on_pool's call: worker 0 on the calling thread, helpers as they come.
 template <class Run>
 void run_workers(int threads, Run& run) {
   if (threads <= 1) {
     run(0);
     return;
   }
-  std::vector<std::jthread> pool;
-  pool.reserve(static_cast<std::size_t>(threads) - 1);
-  for (int worker = 1; worker < threads; ++worker) pool.emplace_back(run, worker);
-  run(0);
+  run_on_pool(threads, [](void* context, int worker) { (*static_cast<Run*>(context))(worker); }, &run);
 }
 
 /// Calls fn(chunk, begin, end) for every chunk of [0, n), on up to `threads` threads (0: one per core).
@@ -58,6 +66,7 @@ inline int task_workers(int tasks, int threads) {
 /// core); worker ∈ [0, min(threads, tasks)) names the calling thread, for scratch buffers. Tasks are
 /// handed out in increasing order as threads free up (unequal tasks balance), so a task must not depend
 /// on which worker runs it or on what ran before: its result then does not depend on the thread count.
+/// Not every worker number need run (run_on_pool): scratch indexed by worker is sized task_workers().
 template <class Fn>
 void for_each_task(int tasks, int threads, Fn&& fn) {
   threads = task_workers(tasks, threads);
