@@ -122,7 +122,9 @@ TEST(Association, MatchesAScanOfEveryUavOnCrowdsBuiltToBreakItWithAndWithoutOver
       state.channels[static_cast<std::size_t>(i)] = trial % 2 ? static_cast<int>(i % 3) : 0;
       if (trial >= 6 && i % 5 == 0) state.alive[static_cast<std::size_t>(i)] = 0;
     }
-    const int n = 4000;
+    // 6,000 users: past the size from which the association's loops over UAVs and bins run on several
+    // threads (parallel.h, threads_for_users), and, in the packed trials, 4,200 left out for the overflow.
+    const int n = 6000;
     Users users;
     users.positions_m.resize(2, n);
     for (int k = 0; k < n; ++k) {

@@ -32,7 +32,8 @@ bool served_before(const Users& users, const std::vector<double>& nearest_sq_m2,
 // The users a full nearest UAV left out, premium first, then nearest first, then by index, each take the
 // nearest other eligible alive UAV within range that still has room. A spatial grid keeps
 // it to the UAVs near each; it stays sequential, since each user's choice depends on who came before.
-void overflow_to_next(const Users& users, const SwarmState& state, double range_sq_m2, int capacity, Association& out) {
+void overflow_to_next(const Users& users, const SwarmState& state, double range_sq_m2, int capacity, int threads,
+                      Association& out) {
   // In the order of served_before: premium first (the flag in the key's top bit), then nearest first,
   // then by user index (the users enter in index order and the sort is stable: radix_sort.h).
   std::vector<std::uint64_t> keys, key_scratch;
@@ -101,20 +102,27 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
   const double side_m = range_m / (count >= 2048 ? 16.0 : 4.0);
   const detail::BinLayout layout(x0, y0, x1, y1, static_cast<int>(left_out.size()), std::max(side_m, 1.0));
   const double side = layout.side_m();
-  std::vector<int> bin_of_cell(layout.bins(), -1);
-  std::vector<Bin> bins;
   // Each left-out user's square, in one pass apart from the scan (whose branches would otherwise stall
-  // on these divisions).
-  std::vector<int> left_column(count), left_row(count);
+  // on these divisions), and the squares in the order the users first reach them.
+  std::vector<int> bin_of_cell(layout.bins(), -1);
+  std::vector<int> left_bin(count);
+  std::vector<std::pair<int, int>> bin_square;  // (column, row) of each bin
   for (std::size_t a = 0; a < count; ++a) {
-    left_column[a] = layout.column(left_x[a]);
-    left_row[a] = layout.row(left_y[a]);
-  }
-  const auto bin_of = [&](int bx, int by) -> Bin& {
+    const int bx = layout.column(left_x[a]), by = layout.row(left_y[a]);
     int& b = bin_of_cell[layout.bin(bx, by)];
-    if (b >= 0) return bins[static_cast<std::size_t>(b)];
-    b = static_cast<int>(bins.size());
-    Bin& bin = bins.emplace_back();
+    if (b < 0) {
+      b = static_cast<int>(bin_square.size());
+      bin_square.emplace_back(bx, by);
+    }
+    left_bin[a] = b;
+  }
+  // The bins' lists depend only on the UAVs with room now (a scan skips those that fill later), so they
+  // are made before the scan, one task each, on the swarm's threads.
+  std::vector<Bin> bins(bin_square.size());
+  detail::for_each_task(static_cast<int>(bins.size()), detail::threads_for_users(static_cast<int>(count), threads),
+                        [&](int, int b) {
+    Bin& bin = bins[static_cast<std::size_t>(b)];
+    const auto [bx, by] = bin_square[static_cast<std::size_t>(b)];
     // The square, widened by a hair against the rounding of the bin's index.
     const double lo_x = layout.lo_x_m(bx), lo_y = layout.lo_y_m(by);
     const double pad_m = 1e-9 * (side + std::abs(lo_x) + std::abs(lo_y)) + 1e-9;
@@ -138,14 +146,13 @@ void overflow_to_next(const Users& users, const SwarmState& state, double range_
     });
     bin.next.resize(bin.list.size() + 1);
     for (std::size_t c = 0; c <= bin.list.size(); ++c) bin.next[c] = c;
-    return bin;
-  };
+  });
   auto rooms = static_cast<int>(index.size());
   for (std::size_t a = 0; a < count; ++a) {
     if (rooms == 0) break;
     const bool premium = left_premium[a] != 0;
     const double x = left_x[a], y = left_y[a];
-    Bin& bin = bin_of(left_column[a], left_row[a]);
+    Bin& bin = bins[static_cast<std::size_t>(left_bin[a])];
     // The first index ≥ c of a UAV with room (the list's end if none), compressing the path walked.
     const auto with_room = [&](std::size_t c) {
       std::size_t at = c;
@@ -243,9 +250,15 @@ void associate(const Users& users, const SwarmState& state, const FleetParams& f
     is_premium[static_cast<std::size_t>(k)] = users.classes[static_cast<std::size_t>(k)] == UserClass::premium;
     is_regular[static_cast<std::size_t>(k)] = !is_premium[static_cast<std::size_t>(k)];
   }
+  // The two builds are independent: one task each (parallel.h), on two threads when there are.
   detail::NearestCandidates any_nearest, default_nearest;
-  any_nearest.build(users.positions_m, is_premium, any_grid);
-  default_nearest.build(users.positions_m, is_regular, default_grid);
+  detail::for_each_task(2, detail::threads_for_users(n, threads), [&](int, int task) {
+    if (task == 0) {
+      any_nearest.build(users.positions_m, is_premium, any_grid);
+    } else {
+      default_nearest.build(users.positions_m, is_regular, default_grid);
+    }
+  });
 
   detail::for_each_chunk(n, threads, [&](int, int begin, int end) {
     for (int k = begin; k < end; ++k) {
@@ -280,22 +293,23 @@ void associate(const Users& users, const SwarmState& state, const FleetParams& f
     if (uav < 0 || out.nearest_sq_m2[static_cast<std::size_t>(k)] > range_sq_m2) continue;
     bucket[static_cast<std::size_t>(fill[static_cast<std::size_t>(uav)]++)] = k;
   }
-  for (int i = 0; i < m; ++i) {
+  // Each UAV's bucket is its own (its users, its count): one task per UAV (parallel.h).
+  detail::for_each_task(m, detail::threads_for_users(n, threads), [&](int, int i) {
     auto first = bucket.begin() + offset[static_cast<std::size_t>(i)];
     auto last = bucket.begin() + offset[static_cast<std::size_t>(i) + 1];
-    const auto count = static_cast<int>(last - first);
-    if (count > fleet.capacity) {
+    if (last - first > fleet.capacity) {
       auto before = [&](int lhs, int rhs) { return served_before(users, out.nearest_sq_m2, lhs, rhs); };
       std::nth_element(first, first + fleet.capacity, last, before);
-      out.unserved_over_capacity += count - fleet.capacity;
       last = first + fleet.capacity;
     }
     for (auto it = first; it != last; ++it) out.serving_uav[static_cast<std::size_t>(*it)] = i;
     out.served[static_cast<std::size_t>(i)] = static_cast<int>(last - first);
     assert(out.served[static_cast<std::size_t>(i)] <= fleet.capacity);
-  }
+  });
+  for (int i = 0; i < m; ++i)
+    out.unserved_over_capacity += std::max(0, out.candidates[static_cast<std::size_t>(i)] - fleet.capacity);
   if (fleet.overflow_to_next_uav && out.unserved_over_capacity > 0)
-    overflow_to_next(users, state, range_sq_m2, fleet.capacity, out);
+    overflow_to_next(users, state, range_sq_m2, fleet.capacity, threads, out);
 }
 
 }  // namespace uav

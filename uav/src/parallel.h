@@ -16,6 +16,11 @@ inline constexpr int user_chunk = 2048;
 
 inline int chunk_count(int n) { return (n + user_chunk - 1) / user_chunk; }
 
+/// The thread count for a stage's smaller loops (over bins, lists or UAVs, for_each_task) in a step of
+/// `users` users: `threads` from two chunks of users on, 1 below. Why: there, waking a helper costs more
+/// than the loop (at the paper's 600 users and 15 UAVs such loops on two threads doubled the 0.1 ms step).
+inline int threads_for_users(int users, int threads) { return users >= 2 * user_chunk ? threads : 1; }
+
 /// Runs call(context, worker) on the calling thread as worker 0 and on up to `threads` − 1 helper threads
 /// of the calling thread's pool (started on first use and kept, asleep between calls), each helper with a
 /// worker number of its own in [1, threads); returns once every call that started has returned, and

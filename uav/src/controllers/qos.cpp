@@ -178,7 +178,7 @@ void QosController::incentive(const ControlView& in, ControlTerms& out) const {
     }
   }
   detail::RepulsionCandidates candidates;
-  candidates.build(user_at_m, pushes, pushed_channel_of, alive_grid, s, range_m);
+  candidates.build(user_at_m, pushes, pushed_channel_of, alive_grid, s, range_m, threads);
 
   // Per-chunk partial sums, combined in chunk order below (parallel.h: thread-count independent). In a
   // chunk, a UAV's column sums its attraction terms in user order, then the repulsion's sums of the

@@ -38,9 +38,11 @@ class RepulsionCandidates {
   /// entry per user; empty: none) a user k with pushed_channel[k] ≥ 0 gets its bin's list of the UAVs on
   /// that channel only (the robust reading's co-channel set; -1: every channel). Why: the UAVs off the
   /// channel are outside such a user's set, and listing them cost a term and a scatter of +0.0 each.
+  /// The bins' and lists' making runs on `threads` worker threads (0: one per core; parallel.h), the
+  /// same lists in the same order for every count.
   void build(const Eigen::Matrix2Xd& user_at_m, const std::vector<std::uint8_t>& pushes,
              const std::vector<int>& pushed_channel, const SpatialGrid& alive_grid, const SwarmState& state,
-             double range_m);
+             double range_m, int threads = 1);
 
   /// The list of user k's bin; k must be a pushing user of the last build.
   [[nodiscard]] const CandidateList& for_user(int k) const;
