@@ -1,5 +1,5 @@
 // Integration tests of the plan predictor (PersonSource::predict_persons, sumo_coupling.inc) against real
-// SUMO, on tests/fixtures/plans: five walkers at exactly 1 m/s (nonInteracting) whose walks are closed forms
+// SUMO, on tests/fixtures/plans: six walkers at exactly 1 m/s (nonInteracting) whose walks are closed forms
 // (plans.rou.xml). Each test predicts at one time and compares with where SUMO has the person T later.
 
 #include "cosim/person_source.h"
@@ -97,6 +97,19 @@ TEST(PlanPrediction, AWaitingPersonStaysUntilItsWaitEndsThenWalksOn) {
   const Eigen::Vector2d p = long_t.predicted.at(300).at("wait");
   const Eigen::Vector2d truth = long_t.at.at(800).at("wait");
   EXPECT_GT(p.x(), 715.0);
+  EXPECT_LT((p - truth).norm(), 1.5);
+}
+
+TEST(PlanPrediction, TheEndOfAWalkLongerThanTheMarginIsSeenAndTheWaitAfterItPredicted) {
+  // "far" walks 100 m to x = 620 (t ≈ 100 s); for its first ~30 m the predictor does not ask SUMO whether
+  // the stage changed (sumo_coupling.inc: a walk ends only where its path does). At t = 105 s it waits
+  // (until t ≈ 130 s): 40 s ahead it has walked about 15 m on, which a predictor still on the first walk
+  // would put at that walk's end, x = 620.
+  const Trace t = run(1050, 40.0, 1450);
+  const Eigen::Vector2d p = t.predicted.at(1050).at("far");
+  const Eigen::Vector2d truth = t.at.at(1450).at("far");
+  EXPECT_NEAR(t.at.at(1050).at("far").x(), 620.0, 0.05);  // waiting at the first walk's end
+  EXPECT_GT(p.x(), 630.0);
   EXPECT_LT((p - truth).norm(), 1.5);
 }
 

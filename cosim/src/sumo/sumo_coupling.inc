@@ -131,8 +131,16 @@ class SumoCoupling : public PersonSource {
         const Eigen::Vector2d x = positions_m.col(i);
         PersonPlan& plan = plans_[static_cast<std::size_t>(i)];
         // A new stage (SUMO counts the stages left) means a new walk, a wait, or neither: read it once.
-        const int remaining = sumo_api::Person::getRemainingStages(id);
-        if (!plan.read || plan.remaining_stages != remaining) read_plan(id, remaining, now_s, x, plan);
+        // A walk ends only where its path does, so a person located on its walk farther than
+        // kStageEndM + kStageEndS·speed from the walk's end (as of the last step; a pedestrian covers a
+        // fraction of that in a step) is still on it: SUMO is not asked (at 20,000 walkers the question
+        // cost 1.0 s of a 30 s run, ~170 ns a person and step).
+        const bool still_walking = plan.read && plan.walking && plan.located &&
+                                   plan.path.length_m() - plan.along_m > kStageEndM + kStageEndS * plan.speed_mps;
+        if (!still_walking) {
+          const int remaining = sumo_api::Person::getRemainingStages(id);
+          if (!plan.read || plan.remaining_stages != remaining) read_plan(id, remaining, now_s, x, plan);
+        }
         predicted_m.col(i) = plan.walking ? predict_walking(id, x, now_s, horizon_s, plan)
                                           : predict_waiting(x, now_s, horizon_s, plan);
       }
@@ -240,11 +248,14 @@ class SumoCoupling : public PersonSource {
     double time_s = 0.0;      // … and when [s]
     bool has_speed = false;
     double speed_mps = 0.0;   // the walking speed, smoothed progress along its walks [m/s]
+    bool located = false;     // walking: the person was within kLostM of its walk when last located
   };
   static constexpr double kBackWindowM = 2.0;     // a located person is searched from 2 m behind …
   static constexpr double kAheadWindowM = 25.0;   // … to 25 m ahead of where it was last located
   static constexpr double kLostM = 15.0;          // farther from the window than this: search the whole walk
   static constexpr double kSpeedSmoothingS = 1.0; // τ of the walking speed's exponential average [s]
+  static constexpr double kStageEndM = 50.0;      // nearer a walk's end than kStageEndM + kStageEndS·speed …
+  static constexpr double kStageEndS = 20.0;      // … SUMO is asked each step whether the stage changed
 
   Eigen::Vector2d predict_walking(const std::string& id, const Eigen::Vector2d& x, double now_s, double horizon_s,
                                   PersonPlan& plan) {
@@ -252,6 +263,7 @@ class SumoCoupling : public PersonSource {
     // walk could jump to a later pass of the same spot. Lost (far from the window): search it all.
     WalkPath::Place place = plan.path.project(x, plan.along_m - kBackWindowM, plan.along_m + kAheadWindowM);
     if (place.distance_m > kLostM) place = plan.path.project(x);
+    plan.located = place.distance_m <= kLostM;
     // The walking speed is the person's progress along its walk, smoothed over kSpeedSmoothingS: SUMO's
     // momentary speed swings while a striping walker dodges others (with it, the mean error at T = 10 s
     // on the parade was twice as large, docs/model.md). A person first seen walking starts from SUMO's speed.
