@@ -4,6 +4,7 @@
 
 #include "braking_bounds.h"
 #include "check.h"
+#include "repeating_passes.h"
 
 #include <algorithm>
 #include <array>
@@ -38,6 +39,8 @@ constexpr double kTolerance_m = 1e-9;
 // The projection aims this fraction of d (of r) inside each bound, so that its last pass's
 // linearisation error does not leave the check a violation to brake for.
 constexpr double kSlack = 1e-4;
+// project() cuts short a cycle of its passes up to this period (repeating_passes.h); longer ones run out.
+constexpr int kLongestPassCycle = 8;
 // After this many halvings a blend toward braking goes straight to braking.
 constexpr int kHalvings = 30;
 // A recovering group's expansion rate grows by this share of the most that keeps its closest chasing
@@ -273,9 +276,11 @@ void ConstraintFilter::find_tree_links(const SwarmState& state, double step_s, c
   const double a = limits.max_accel_mps2;
   const double keep_m = params_.comm_range_m - params_.backhaul_margin_m;
   std::vector<Eigen::Vector2d> q(n), e(n);
+  std::vector<std::uint8_t> finite(n);
   for (std::size_t k = 0; k < n; ++k) {
     q[k] = state.positions_m.col(order_[k]);
     e[k] = braking_vector_m(state.velocities_mps.col(order_[k]), a);
+    finite[k] = e[k].allFinite() ? 1 : 0;
   }
   // Prim's minimum spanning tree on the spans S (dense, O(n²)), in rank order, ties to the lower rank:
   // the tree whose longest braking span is least, so its links are the last to break.
@@ -311,7 +316,12 @@ void ConstraintFilter::find_tree_links(const SwarmState& state, double step_s, c
     for (std::size_t k = 0; k < n; ++k) {
       if (in_tree[k]) continue;
       const std::size_t lo = std::min(next, k), hi = std::max(next, k);
-      const double s = braking_span_m(q[lo] - q[hi], e[lo], e[hi]);
+      const Eigen::Vector2d z = q[lo] - q[hi];
+      // The span is at least ‖z‖, as computed (its first corner is z itself, span_witness, exactly where
+      // both braking vectors are finite): where that already reaches the key, the span cannot lower it,
+      // so its four corners need not be computed.
+      if (finite[lo] && finite[hi] && !(std::sqrt(z.squaredNorm()) < key[k])) continue;
+      const double s = braking_span_m(z, e[lo], e[hi]);
       if (s < key[k]) {
         key[k] = s;
         parent[k] = next;
@@ -350,7 +360,10 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
     changed_[static_cast<std::size_t>(i)] = 1;
     changed_[static_cast<std::size_t>(j)] = 1;
   };
-  for (int pass = 0; pass < params_.projection_passes; ++pass) {
+  // A pass is a function of the velocities being corrected alone (the pairs' targets are fixed, and
+  // refresh() keeps the braking values as functions of those velocities), and marks the same pairs
+  // active when repeated: a cycle of passes can be cut short (repeating_passes.h), the same bits.
+  const auto pass = [&] {
     bool any = false;
     for (std::size_t k = 0; k < separation_.size(); ++k) {
       const Pair& pair = separation_[k];
@@ -383,8 +396,10 @@ void ConstraintFilter::project(const SwarmState& state, double step_s, const Dyn
       active_link[k] = 1;
       any = true;
     }
-    if (!any) break;
-  }
+    return any;
+  };
+  detail::run_repeating_passes(params_.projection_passes, kLongestPassCycle, velocity_, after_pass_, pass,
+                               [&] { for (int i : order_) refresh(i); });
   report_.separation_active = static_cast<int>(std::count(active_sep.begin(), active_sep.end(), 1));
   report_.links_active = static_cast<int>(std::count(active_link.begin(), active_link.end(), 1));
 }

@@ -148,6 +148,7 @@ class ConstraintFilter {
   Eigen::Matrix2Xd next_q_, next_v_;    // integrate_corrected()'s [m], [m/s]
   std::vector<const Pair*> violated_;   // find_violations()'s
   std::vector<std::uint8_t> expanding_; // aim_at_group_expansion(): UAV set to its group's expansion
+  std::vector<Eigen::Matrix2Xd> after_pass_;  // project(): the velocities after its latest passes
 };
 
 }  // namespace uav
