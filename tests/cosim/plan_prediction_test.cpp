@@ -1,5 +1,5 @@
 // Integration tests of the plan predictor (PersonSource::predict_persons, sumo_coupling.inc) against real
-// SUMO, on tests/fixtures/plans: six walkers at exactly 1 m/s (nonInteracting) whose walks are closed forms
+// SUMO, on tests/fixtures/plans: seven walkers at exactly 1 m/s (nonInteracting) whose walks are closed forms
 // (plans.rou.xml). Each test predicts at one time and compares with where SUMO has the person T later.
 
 #include "cosim/person_source.h"
@@ -78,6 +78,21 @@ TEST(PlanPrediction, AWalkWalkedAgainstItsLanesIsPredictedBackward) {
   EXPECT_NEAR(p.y(), 0.0, 0.05);
   EXPECT_NEAR(p.x(), 994.0 - 30.0, 0.05);
   EXPECT_LT((p - truth).norm(), 0.05);
+}
+
+TEST(PlanPrediction, APersonWhoJoinsAfterOthersLeftGetsAPlanOfItsOwnAndTheOthersKeepTheirs) {
+  // "end" leaves at t ≈ 20 s and "late" departs at t = 30 s between "far" and "straight" in id order (the
+  // predictor's plans follow that list). At t = 50 s "late" is where "straight" was at t = 20 s, x = 620:
+  // 10 s ahead it is at x = 630; "straight", on since t = 0, at x = 650 + 10.
+  const Trace t = run(500, 10.0, 600);
+  ASSERT_EQ(t.at.at(500).count("end"), 0U);
+  const Eigen::Vector2d late = t.predicted.at(500).at("late");
+  EXPECT_NEAR(late.x(), 630.0, 0.05);
+  EXPECT_NEAR(late.y(), 0.0, 0.05);
+  EXPECT_LT((late - t.at.at(600).at("late")).norm(), 0.05);
+  const Eigen::Vector2d straight = t.predicted.at(500).at("straight");
+  EXPECT_NEAR(straight.x(), 660.0, 0.05);
+  EXPECT_LT((straight - t.at.at(600).at("straight")).norm(), 0.05);
 }
 
 TEST(PlanPrediction, APersonWhoseWalkEndsWithinTIsPredictedAtItsArrival) {

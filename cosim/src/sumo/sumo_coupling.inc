@@ -27,13 +27,14 @@
 ///     namespace cosim { namespace { namespace sumo_api = ::libtraci; } }
 ///     #include "sumo/sumo_coupling.inc"
 
+#include "sumo/align_by_id.h"
+
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
 #include <exception>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -124,7 +125,7 @@ class SumoCoupling : public PersonSource {
       const auto n = static_cast<Eigen::Index>(ids.size());
       predicted_m.resize(2, n);
       // Each person's plan by its index in `ids`, kept in step with them (no look-up per person).
-      if (ids != plan_ids_) align_plans(ids);
+      if (ids != plan_ids_) detail::align_by_id(ids, plan_ids_, plans_, aligned_plans_);
       const double now_s = sumo_api::Simulation::getTime();
       for (Eigen::Index i = 0; i < n; ++i) {
         const std::string& id = ids[static_cast<std::size_t>(i)];
@@ -221,21 +222,6 @@ class SumoCoupling : public PersonSource {
     }
   }
 
-  // Reorders plans_ to `ids`: a person of the last call keeps its plan, a new one starts unread, and the
-  // plans of persons that left are forgotten (the cache stays the size of the crowd).
-  void align_plans(const std::vector<std::string>& ids) {
-    std::unordered_map<std::string_view, std::size_t> index_of;
-    index_of.reserve(plan_ids_.size());
-    for (std::size_t k = 0; k < plan_ids_.size(); ++k) index_of.emplace(plan_ids_[k], k);
-    std::vector<PersonPlan> aligned(ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      const auto found = index_of.find(ids[i]);
-      if (found != index_of.end()) aligned[i] = std::move(plans_[found->second]);
-    }
-    plans_.swap(aligned);
-    plan_ids_ = ids;
-  }
-
   // predict_persons(): each person's current stage, read when it changes. A walk is a path (walk_path.h);
   // a wait of known duration followed by a walk keeps that walk's path, to walk on when the wait ends.
   struct PersonPlan {
@@ -273,7 +259,12 @@ class SumoCoupling : public PersonSource {
     } else if (now_s > plan.time_s) {
       const double dt = now_s - plan.time_s;
       const double measured = std::max(place.along_m - plan.along_m, 0.0) / dt;
-      plan.speed_mps += (1.0 - std::exp(-dt / kSpeedSmoothingS)) * (measured - plan.speed_mps);
+      // The same share for every person located one step ago (nearly all of them): computed once per dt.
+      if (dt != smoothing_dt_s_) {
+        smoothing_dt_s_ = dt;
+        smoothing_share_ = 1.0 - std::exp(-dt / kSpeedSmoothingS);
+      }
+      plan.speed_mps += smoothing_share_ * (measured - plan.speed_mps);
     }
     plan.along_m = place.along_m;
     plan.time_s = now_s;
@@ -342,7 +333,10 @@ class SumoCoupling : public PersonSource {
   Reading reading_;
   double step_length_s_ = 0.0;
   std::vector<PersonPlan> plans_;        // predict_persons: one per id of its last call, in that order …
-  std::vector<std::string> plan_ids_;   // … and those ids
+  std::vector<std::string> plan_ids_;   // … and those ids (align_by_id.h keeps the two in step)
+  std::vector<PersonPlan> aligned_plans_;  // align_by_id()'s buffer
+  double smoothing_dt_s_ = std::numeric_limits<double>::quiet_NaN();  // predict_walking(): the dt [s] …
+  double smoothing_share_ = 0.0;                                        // … and its 1 − exp(−dt/τ)
   std::unordered_map<std::string, LaneShape> lane_shapes_;
   JunctionCrossing crossing_ = JunctionCrossing::straight;
   std::vector<std::string> in_simulation_;  // Reading::departed: the persons in the simulation, id order
