@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
+#include <memory>
 #include <exception>
 #include <optional>
 #include <string>
@@ -130,7 +131,9 @@ class SumoCoupling : public PersonSource {
       for (Eigen::Index i = 0; i < n; ++i) {
         const std::string& id = ids[static_cast<std::size_t>(i)];
         const Eigen::Vector2d x = positions_m.col(i);
-        PersonPlan& plan = plans_[static_cast<std::size_t>(i)];
+        std::unique_ptr<PersonPlan>& slot = plans_[static_cast<std::size_t>(i)];
+        if (!slot) slot = std::make_unique<PersonPlan>();  // a person new to the predictor
+        PersonPlan& plan = *slot;
         // A new stage (SUMO counts the stages left) means a new walk, a wait, or neither: read it once.
         // A walk ends only where its path does, so a person located on its walk farther than
         // kStageEndM + kStageEndS·speed from the walk's end (as of the last step; a pedestrian covers a
@@ -332,9 +335,12 @@ class SumoCoupling : public PersonSource {
 
   Reading reading_;
   double step_length_s_ = 0.0;
-  std::vector<PersonPlan> plans_;        // predict_persons: one per id of its last call, in that order …
-  std::vector<std::string> plan_ids_;   // … and those ids (align_by_id.h keeps the two in step)
-  std::vector<PersonPlan> aligned_plans_;  // align_by_id()'s buffer
+  // predict_persons: one plan per id of its last call, in that order, and those ids (align_by_id.h keeps
+  // the two in step). Held by pointer, so that realigning 20,000 plans while a crowd departs moves
+  // pointers, not plans (3.4 ms a step when it moved them).
+  std::vector<std::unique_ptr<PersonPlan>> plans_;
+  std::vector<std::string> plan_ids_;
+  std::vector<std::unique_ptr<PersonPlan>> aligned_plans_;  // align_by_id()'s buffer
   double smoothing_dt_s_ = std::numeric_limits<double>::quiet_NaN();  // predict_walking(): the dt [s] …
   double smoothing_share_ = 0.0;                                        // … and its 1 − exp(−dt/τ)
   std::unordered_map<std::string, LaneShape> lane_shapes_;
