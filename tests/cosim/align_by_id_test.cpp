@@ -57,6 +57,7 @@ TEST(AlignById, EachPersonInBothListsKeepsItsItemAndEveryJoinerStartsFromADefaul
     align_by_id(ids, known_ids, items, buffer);
 
     EXPECT_EQ(known_ids, ids);
+    EXPECT_TRUE(buffer.empty());  // nothing of those who left is kept
     ASSERT_EQ(items.size(), ids.size());
     for (std::size_t i = 0; i < ids.size(); ++i) {
       const bool was_known = std::find(known_before.begin(), known_before.end(), ids[i]) != known_before.end();

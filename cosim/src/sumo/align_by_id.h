@@ -19,8 +19,8 @@
 namespace cosim::detail {
 
 /// Reorders `items` (one per id of `known_ids`, in that order) to `ids`, and sets `known_ids` to `ids`.
-/// `buffer` is scratch swapped with `items` (a caller that keeps it reuses its storage). Ids must be
-/// unique within each list.
+/// `buffer` is scratch swapped with `items` and left empty (a caller that keeps it reuses its storage).
+/// Ids must be unique within each list.
 template <class Item>
 void align_by_id(const std::vector<std::string>& ids, std::vector<std::string>& known_ids, std::vector<Item>& items,
                  std::vector<Item>& buffer) {
@@ -42,6 +42,7 @@ void align_by_id(const std::vector<std::string>& ids, std::vector<std::string>& 
     }
   }
   items.swap(buffer);
+  buffer.clear();  // the items of those who left go now, not at the next call (the storage stays)
   known_ids = ids;
 }
 
