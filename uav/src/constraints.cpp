@@ -318,9 +318,10 @@ void ConstraintFilter::find_tree_links(const SwarmState& state, double step_s, c
       const std::size_t lo = std::min(next, k), hi = std::max(next, k);
       const Eigen::Vector2d z = q[lo] - q[hi];
       // The span is at least ‖z‖, as computed (its first corner is z itself, span_witness, exactly where
-      // both braking vectors are finite): where that already reaches the key, the span cannot lower it,
-      // so its four corners need not be computed.
-      if (finite[lo] && finite[hi] && !(std::sqrt(z.squaredNorm()) < key[k])) continue;
+      // z and both braking vectors are finite): where that already reaches the key, the span cannot
+      // lower it, so its four corners need not be computed.
+      const double z_sq = z.squaredNorm();
+      if (finite[lo] && finite[hi] && std::isfinite(z_sq) && !(std::sqrt(z_sq) < key[k])) continue;
       const double s = braking_span_m(z, e[lo], e[hi]);
       if (s < key[k]) {
         key[k] = s;
