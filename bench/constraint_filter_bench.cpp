@@ -17,6 +17,7 @@ namespace {
 void BM_ConstraintFilter(benchmark::State& bench) {
   const int uavs = static_cast<int>(bench.range(0));
   const double spacing_m = static_cast<double>(bench.range(1));
+  const int threads = static_cast<int>(bench.range(2));  // 0: one per core
   const int columns = static_cast<int>(std::ceil(std::sqrt(4.0 * uavs)));  // a box four times as wide as deep
   Eigen::Matrix2Xd positions(2, uavs);
   for (int i = 0; i < uavs; ++i) positions.col(i) = spacing_m * Eigen::Vector2d(i % columns, i / columns);
@@ -35,7 +36,7 @@ void BM_ConstraintFilter(benchmark::State& bench) {
   uav::ConstraintFilter filter(params);
   Eigen::Matrix2Xd corrected;
   for (auto _ : bench) {
-    filter.apply(state, nominal, 0.1, limits, corrected);
+    filter.apply(state, nominal, 0.1, limits, corrected, threads);
     benchmark::DoNotOptimize(corrected.data());
   }
   const uav::ConstraintReport& report = filter.last_report();
@@ -46,9 +47,11 @@ void BM_ConstraintFilter(benchmark::State& bench) {
   bench.counters["expanded_groups"] = report.expanded_groups;  // groups the second projection restarted
 }
 BENCHMARK(BM_ConstraintFilter)
-    ->ArgNames({"uavs", "spacing_m"})
-    ->Args({300, 35})
-    ->Args({300, 120})
+    ->ArgNames({"uavs", "spacing_m", "threads"})
+    ->Args({300, 35, 1})
+    ->Args({300, 35, 0})
+    ->Args({300, 120, 1})
+    ->Args({300, 120, 0})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

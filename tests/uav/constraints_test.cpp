@@ -398,6 +398,51 @@ TEST(ConstraintFilter, ResultsAreIndependentOfTheUavsIndexOrder) {
   }
 }
 
+TEST(ConstraintFilter, ResultsAndReportsAreTheSameBitsForOneTwoAndEveryCoresThreads) {
+  // From 128 alive UAVs the pairs and the tree are found on two threads: a packed 12 x 12 grid inside d
+  // (its first projection falls into a cycle) and the same grid spread beyond d, cruising, under inputs
+  // in random directions, both keys on; one UAV failed.
+  const DynamicsParams limits;
+  for (const double spacing_m : {35.0, 110.0}) {
+    SCOPED_TRACE("spacing " + std::to_string(spacing_m) + " m");
+    SwarmState state = SwarmState::at_rest(testing::packed_grid_positions(12, spacing_m));
+    const int m = state.size();
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    Eigen::Matrix2Xd nominal(2, m);
+    for (int i = 0; i < m; ++i) {
+      state.velocities_mps.col(i) = clamp_norm(Eigen::Vector2d(unit(rng), unit(rng)) * limits.max_speed_mps, limits.max_speed_mps);
+      nominal.col(i) = clamp_norm(Eigen::Vector2d(unit(rng), unit(rng)) * limits.max_accel_mps2, limits.max_accel_mps2);
+    }
+    state.alive[7] = 0;
+    state.velocities_mps.col(7).setZero();
+    ConstraintFilter one(both_on());
+    Eigen::Matrix2Xd want;
+    one.apply(state, nominal, kStep_s, limits, want, 1);
+    EXPECT_GT(one.last_report().separation_pairs, 0);
+    EXPECT_GT(one.last_report().tree_links, 0);
+    for (const int threads : {2, 0}) {
+      ConstraintFilter filter(both_on());
+      Eigen::Matrix2Xd got;
+      filter.apply(state, nominal, kStep_s, limits, got, threads);
+      for (int i = 0; i < m; ++i) {
+        EXPECT_EQ(got(0, i), want(0, i)) << "threads " << threads << ", UAV " << i;
+        EXPECT_EQ(got(1, i), want(1, i)) << "threads " << threads << ", UAV " << i;
+      }
+      const ConstraintReport& r = filter.last_report();
+      const ConstraintReport& w = one.last_report();
+      EXPECT_EQ(r.separation_pairs, w.separation_pairs);
+      EXPECT_EQ(r.separation_active, w.separation_active);
+      EXPECT_EQ(r.separation_violated, w.separation_violated);
+      EXPECT_EQ(r.tree_links, w.tree_links);
+      EXPECT_EQ(r.links_active, w.links_active);
+      EXPECT_EQ(r.bridges, w.bridges);
+      EXPECT_EQ(r.braked_uavs, w.braked_uavs);
+      EXPECT_EQ(r.expanded_groups, w.expanded_groups);
+    }
+  }
+}
+
 // ---- Backhaul ------------------------------------------------------------------------------------
 
 TEST(ConstraintFilter, AChainWhoseEndsArePulledApartStaysConnectedWithLinksWithinRMinusTheMargin) {

@@ -4,6 +4,7 @@
 
 #include "braking_bounds.h"
 #include "check.h"
+#include "parallel.h"
 #include "repeating_passes.h"
 
 #include <algorithm>
@@ -41,6 +42,8 @@ constexpr double kTolerance_m = 1e-9;
 constexpr double kSlack = 1e-4;
 // project() cuts short a cycle of its passes up to this period (repeating_passes.h); longer ones run out.
 constexpr int kLongestPassCycle = 8;
+// From this many alive UAVs apply() finds the separation pairs and the tree on two threads.
+constexpr std::size_t kParallelUavs = 128;
 // After this many halvings a blend toward braking goes straight to braking.
 constexpr int kHalvings = 30;
 // A recovering group's expansion rate grows by this share of the most that keeps its closest chasing
@@ -562,7 +565,7 @@ void ConstraintFilter::aim_at_group_expansion(const SwarmState& state, double st
 }
 
 void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
-                             const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2) {
+                             const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2, int threads) {
   const int m = state.size();
   if (nominal_mps2.rows() != 2 || nominal_mps2.cols() != m)
     throw std::invalid_argument("ConstraintFilter::apply: the nominal input must be 2 x " + std::to_string(m));
@@ -571,8 +574,15 @@ void ConstraintFilter::apply(const SwarmState& state, const Eigen::Matrix2Xd& no
   report_ = {};
   corrected_mps2 = nominal_mps2;
   order_alive(state);
-  find_separation_pairs(state, step_s, limits);
-  find_tree_links(state, step_s, limits);
+  // The pairs and the tree read the same order and write nothing of each other's (their own lists and
+  // report fields): one task each, where each is worth waking a helper for (0.5 ms each at 300 UAVs).
+  detail::for_each_task(2, order_.size() >= kParallelUavs ? threads : 1, [&](int, int task) {
+    if (task == 0) {
+      find_separation_pairs(state, step_s, limits);
+    } else {
+      find_tree_links(state, step_s, limits);
+    }
+  });
   if (separation_.empty() && links_.empty()) return;
   velocity_.setZero(2, m);
   speed_.resize(static_cast<std::size_t>(m));  // keep_braking()'s, for project() and fall_back_to_braking()

@@ -100,8 +100,10 @@ class ConstraintFilter {
   /// under `limits`: written into `corrected_mps2` (resized; may alias nothing). Columns of failed UAVs
   /// are copied unchanged (the swarm zeroes them). Each corrected column is within the acceleration
   /// limit and keeps the next speed within the speed limit, so the integrator's clamps do not alter it.
+  /// `threads` (0: one per core) may find the pairs and the tree at once; the result is the same bits
+  /// for every thread count (the projection itself is sequential).
   void apply(const SwarmState& state, const Eigen::Matrix2Xd& nominal_mps2, double step_s,
-             const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2);
+             const DynamicsParams& limits, Eigen::Matrix2Xd& corrected_mps2, int threads = 1);
 
   [[nodiscard]] const ConstraintParams& params() const { return params_; }
   /// What the last apply() did.

@@ -13,7 +13,7 @@ void ConstrainedController::control(const ControlView& view, ControlTerms& out) 
   if (out.total.rows() != 2 || out.total.cols() != m) return;
   for (int i = 0; i < m; ++i)
     if (view.state.alive[static_cast<std::size_t>(i)] && !out.total.col(i).allFinite()) return;
-  filter_.apply(view.state, out.total, view.step_s, view.dynamics, corrected_);
+  filter_.apply(view.state, out.total, view.step_s, view.dynamics, corrected_, view.threads);
   out.total = corrected_;
 }
 
