@@ -35,11 +35,14 @@ struct Clustering {
   std::vector<int> premium_users;      ///< k: premium users per cluster.
 };
 
+/// The assignment-and-update rounds capacity_kmeans runs at most unless told otherwise (plan_kmeans's).
+inline constexpr int kKmeansMaxIterations = 50;
+
 /// Clusters `users` into min(k, n) clusters of at most `capacity` users each (k ≥ 1, capacity ≥ 1).
 /// Deterministic: the same users in the same order give the same clusters, for every `threads` (worker
 /// threads of the assignment steps' nearest-centre queries, 0: one per core).
-[[nodiscard]] Clustering capacity_kmeans(const Users& users, int k, int capacity, int max_iterations = 50,
-                                         int threads = 1);
+[[nodiscard]] Clustering capacity_kmeans(const Users& users, int k, int capacity,
+                                         int max_iterations = kKmeansMaxIterations, int threads = 1);
 
 /// The assignment of rows to columns of `cost` (r x c) with the least total cost: for each row, its
 /// column, or −1 when r > c left the row out. Every column gets a row when r ≥ c. O(max(r, c)³).
