@@ -42,6 +42,13 @@ void run_workers(int threads, Run& run) {
   run_on_pool(threads, [](void* context, int worker) { (*static_cast<Run*>(context))(worker); }, &run);
 }
 
+/// The worker count for `tasks` units of work (for_each_task's tasks, for_each_chunk's chunks) on
+/// `threads` threads (0: one per core): never more workers than units, at least one.
+inline int task_workers(int tasks, int threads) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(threads, tasks));
+}
+
 /// Calls fn(chunk, begin, end) for every chunk of [0, n), on up to `threads` threads (0: one per core).
 /// Chunks are handed out in increasing order as threads free up, not dealt round-robin: in a
 /// co-simulation SUMO's thread shares a core with one of the workers, and a worker it delays would
@@ -50,20 +57,13 @@ void run_workers(int threads, Run& run) {
 template <class Fn>
 void for_each_chunk(int n, int threads, Fn&& fn) {
   const int chunks = chunk_count(n);
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, chunks));
+  threads = task_workers(chunks, threads);
   std::atomic<int> next{0};
   auto run = [&](int) {
     for (int c = next.fetch_add(1); c < chunks; c = next.fetch_add(1))
       fn(c, c * user_chunk, std::min(n, (c + 1) * user_chunk));
   };
   run_workers(threads, run);
-}
-
-/// The worker count for_each_task(tasks, threads, …) uses.
-inline int task_workers(int tasks, int threads) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, std::min(threads, tasks));
 }
 
 /// Calls fn(worker, task) once for every task in [0, tasks), on up to `threads` threads (0: one per
