@@ -136,6 +136,31 @@ void BM_InterferenceSumPerPair(benchmark::State& bench) {
 }
 BENCHMARK(BM_InterferenceSumPerPair)->Arg(240)->Arg(800);
 
+// The same loop for 64 receivers along the street at once (ReceivedPowerTable::sum_at_each, the rates
+// stage's call: four receivers' sums side by side), the same bits as 64 calls of sum_at.
+void BM_InterferenceSumPerPairEach(benchmark::State& bench) {
+  const auto uavs = static_cast<std::size_t>(bench.range(0));
+  constexpr std::size_t receivers = 64;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(0.0, 2000.0), y(-250.0, 250.0);
+  std::vector<double> xs(uavs), ys(uavs), rx(receivers), ry(receivers, 0.0), totals(receivers);
+  for (std::size_t j = 0; j < uavs; ++j) {
+    xs[j] = x(rng);
+    ys[j] = y(rng);
+  }
+  for (std::size_t r = 0; r < receivers; ++r) rx[r] = 0.7 * static_cast<double>(r);
+  const uav::ReceivedPowerTable power(uav::RadioParams{}, 100.0);
+  double sink = 0.0;
+  for (auto _ : bench) {
+    power.sum_at_each(xs.data(), ys.data(), uavs, rx.data(), ry.data(), receivers, totals.data());
+    sink += totals[receivers - 1];
+    for (double& v : rx) v = v < 2000.0 ? v + 0.7 * receivers : 0.0;
+  }
+  benchmark::DoNotOptimize(sink);
+  bench.SetItemsProcessed(static_cast<std::int64_t>(uavs * receivers) * bench.iterations());
+}
+BENCHMARK(BM_InterferenceSumPerPairEach)->Arg(240)->Arg(800);
+
 // Building the received-power table (once per run, in the Swarm's constructor): its start-up cost.
 void BM_ReceivedPowerTableBuild(benchmark::State& bench) {
   const uav::RadioParams radio;

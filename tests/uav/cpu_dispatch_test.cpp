@@ -99,6 +99,36 @@ TEST(ReceivedPowerKernels, SumAtOfEveryBuildIsTheInOrderSumOfAtSqBitForBit) {
   }
 }
 
+TEST(ReceivedPowerKernels, SumAtEachOfEveryBuildIsSumAtOfEachReceiverBitForBit) {
+  // Every receiver count from 0 to 9 (none, fewer than one group of four, groups and a remainder), the
+  // receivers scattered, stacked on one spot and far away, against every transmitter set.
+  const ReceivedPowerTable power(RadioParams{}, 100.0);
+  const std::vector<Transmitters> sets = transmitter_sets();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> near(-1500.0, 1500.0);
+  std::vector<double> rx, ry;
+  for (int r = 0; r < 9; ++r) {
+    rx.push_back(r == 3 ? 4e6 : r == 6 || r == 7 ? 5.0 : near(rng));
+    ry.push_back(r == 3 ? -4e6 : r == 6 || r == 7 ? -5.0 : near(rng));
+  }
+  for (const Isa isa : builds_this_cpu_runs()) {
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+      const Transmitters& t = sets[s];
+      for (std::size_t receivers = 0; receivers <= rx.size(); ++receivers) {
+        std::vector<double> totals(receivers + 1, -1.0);  // one past the end: must stay untouched
+        ReceivedPowerKernels::sum_at_each(isa, power, t.xs.data(), t.ys.data(), t.xs.size(), rx.data(), ry.data(),
+                                          receivers, totals.data());
+        for (std::size_t r = 0; r < receivers; ++r) {
+          const double expected = power.sum_at(t.xs.data(), t.ys.data(), t.xs.size(), rx[r], ry[r]);
+          EXPECT_EQ(bits(totals[r]), bits(expected)) << "isa " << static_cast<int>(isa) << ", set " << s << " of "
+                                                     << t.xs.size() << ", receiver " << r << " of " << receivers;
+        }
+        EXPECT_EQ(totals[receivers], -1.0);
+      }
+    }
+  }
+}
+
 TEST(ReceivedPowerKernels, ANonFiniteDistanceReadsInsideTheTableInEveryBuild) {
   // A NaN coordinate (API misuse) must not index outside the table: it reads the first sample, as at_sq
   // does; an infinite one reads the last. (Under AddressSanitizer an outside read would be reported.)
@@ -111,6 +141,14 @@ TEST(ReceivedPowerKernels, ANonFiniteDistanceReadsInsideTheTableInEveryBuild) {
     const double got = ReceivedPowerKernels::sum_at(isa, power, xs.data(), ys.data(), xs.size(), 0.0, 0.0);
     const double expected = (((power.at_sq(0.0) + power.at_sq(0.0)) + power.at_sq(inf)) + power.at_sq(4.0)) + power.at_sq(inf);
     EXPECT_EQ(bits(got), bits(expected)) << "isa " << static_cast<int>(isa);
+    // The same transmitters for four receivers at once, the first at the origin.
+    const std::vector<double> rx{0.0, nan, 1.0, inf}, ry{0.0, 0.0, nan, 2.0};
+    std::vector<double> totals(4);
+    ReceivedPowerKernels::sum_at_each(isa, power, xs.data(), ys.data(), xs.size(), rx.data(), ry.data(), 4,
+                                      totals.data());
+    EXPECT_EQ(bits(totals[0]), bits(expected)) << "isa " << static_cast<int>(isa);
+    for (std::size_t r = 1; r < 4; ++r)
+      EXPECT_EQ(bits(totals[r]), bits(power.sum_at(xs.data(), ys.data(), xs.size(), rx[r], ry[r]))) << r;
   }
 }
 

@@ -37,20 +37,11 @@ void compute_rates(const Users& users, const SwarmState& state, const Associatio
     cy[c].push_back(state.positions_m(1, i));
   }
 
-  detail::for_each_chunk(n, threads, [&](int, int begin, int end) {
-  for (int k = begin; k < end; ++k) {
+  // A user's rate from its serving channel's total received power [mW].
+  const auto finish = [&](int k, double total_mw) {
     const int serving = association.serving_uav[static_cast<std::size_t>(k)];
-    if (serving < 0) continue;
-    assert(state.alive[static_cast<std::size_t>(serving)]);
-    const double x = users.positions_m(0, k);
-    const double y = users.positions_m(1, k);
-    const auto c = static_cast<std::size_t>(state.channels[static_cast<std::size_t>(serving)]);
-    const std::vector<double>& gx = cx[c];
-    const std::vector<double>& gy = cy[c];
-    // Every co-channel UAV, in index order (ReceivedPowerTable::sum_at: a vectorised loop).
-    const double total_mw = power.sum_at(gx.data(), gy.data(), gx.size(), x, y);
-    const double sdx = state.positions_m(0, serving) - x;
-    const double sdy = state.positions_m(1, serving) - y;
+    const double sdx = state.positions_m(0, serving) - users.positions_m(0, k);
+    const double sdy = state.positions_m(1, serving) - users.positions_m(1, k);
     const double signal_mw = power.at_sq(sdx * sdx + sdy * sdy);
     // The serving UAV is in its own channel's group; subtracting its term leaves the co-channel
     // interference (exactly 0 when it is alone on the channel).
@@ -60,7 +51,38 @@ void compute_rates(const Users& users, const SwarmState& state, const Associatio
     const double rate = shannon_rate_mbps(sinr, radio.bandwidth_hz);
     out.rate_mbps[static_cast<std::size_t>(k)] = rate;
     out.satisfied[static_cast<std::size_t>(k)] = rate >= users.target_rate_mbps[static_cast<std::size_t>(k)] ? 1 : 0;
-  }
+  };
+
+  detail::for_each_chunk(n, threads, [&](int, int begin, int end) {
+    // Served users wait per channel until kBatch of them can be summed together against that channel's
+    // UAVs (ReceivedPowerTable::sum_at_each: the same bits as one sum_at each, several times faster).
+    constexpr int kBatch = 8;
+    struct Batch {
+      int count = 0;
+      int user[kBatch];
+      double x[kBatch], y[kBatch], total_mw[kBatch];
+    };
+    std::vector<Batch> batches(channels);
+    const auto sum_batch = [&](std::size_t c) {
+      Batch& b = batches[c];
+      power.sum_at_each(cx[c].data(), cy[c].data(), cx[c].size(), b.x, b.y, static_cast<std::size_t>(b.count),
+                        b.total_mw);
+      for (int i = 0; i < b.count; ++i) finish(b.user[i], b.total_mw[i]);
+      b.count = 0;
+    };
+    for (int k = begin; k < end; ++k) {
+      const int serving = association.serving_uav[static_cast<std::size_t>(k)];
+      if (serving < 0) continue;
+      assert(state.alive[static_cast<std::size_t>(serving)]);
+      const auto c = static_cast<std::size_t>(state.channels[static_cast<std::size_t>(serving)]);
+      Batch& b = batches[c];
+      b.user[b.count] = k;
+      b.x[b.count] = users.positions_m(0, k);
+      b.y[b.count] = users.positions_m(1, k);
+      if (++b.count == kBatch) sum_batch(c);
+    }
+    for (std::size_t c = 0; c < channels; ++c)
+      if (batches[c].count > 0) sum_batch(c);
   });
 }
 

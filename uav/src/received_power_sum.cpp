@@ -17,6 +17,11 @@ double ReceivedPowerTable::sum_at(const double* xs, const double* ys, std::size_
   return detail::ReceivedPowerKernels::sum_at(detail::best_isa(), *this, xs, ys, count, x, y);
 }
 
+void ReceivedPowerTable::sum_at_each(const double* xs, const double* ys, std::size_t count, const double* rx,
+                                     const double* ry, std::size_t receivers, double* totals) const {
+  detail::ReceivedPowerKernels::sum_at_each(detail::best_isa(), *this, xs, ys, count, rx, ry, receivers, totals);
+}
+
 void ReceivedPowerTable::box_bounds(const double* xs, const double* ys, std::size_t count, double x0, double x1,
                                     double y0, double y1, double* hi, double* lo) const {
   assert(has_bounds());
@@ -29,6 +34,16 @@ double ReceivedPowerKernels::sum_at(Isa isa, const ReceivedPowerTable& table, co
                                     std::size_t count, double x, double y) {
   assert(isa_available(isa));
   return isa == Isa::avx2 ? sum_at_avx2(table, xs, ys, count, x, y) : sum_at_baseline(table, xs, ys, count, x, y);
+}
+
+void ReceivedPowerKernels::sum_at_each(Isa isa, const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                       std::size_t count, const double* rx, const double* ry, std::size_t receivers,
+                                       double* totals) {
+  assert(isa_available(isa));
+  if (isa == Isa::avx2)
+    sum_at_each_avx2(table, xs, ys, count, rx, ry, receivers, totals);
+  else
+    sum_at_each_baseline(table, xs, ys, count, rx, ry, receivers, totals);
 }
 
 void ReceivedPowerKernels::box_bounds(Isa isa, const ReceivedPowerTable& table, const double* xs, const double* ys,
@@ -52,6 +67,21 @@ UAV_TARGET_BASELINE double ReceivedPowerKernels::sum_at_baseline(const ReceivedP
   return sum_at_body(table, xs, ys, count, x, y);
 }
 
+UAV_TARGET_AVX2 void ReceivedPowerKernels::sum_at_each_avx2(const ReceivedPowerTable& table, const double* xs,
+                                                            const double* ys, std::size_t count, const double* rx,
+                                                            const double* ry, std::size_t receivers,
+                                                            double* totals) {
+  sum_at_each_body(table, xs, ys, count, rx, ry, receivers, totals);
+}
+
+UAV_TARGET_BASELINE void ReceivedPowerKernels::sum_at_each_baseline(const ReceivedPowerTable& table,
+                                                                    const double* xs, const double* ys,
+                                                                    std::size_t count, const double* rx,
+                                                                    const double* ry, std::size_t receivers,
+                                                                    double* totals) {
+  sum_at_each_body(table, xs, ys, count, rx, ry, receivers, totals);
+}
+
 UAV_TARGET_AVX2 void ReceivedPowerKernels::box_bounds_avx2(const ReceivedPowerTable& table, const double* xs,
                                                            const double* ys, std::size_t count, double x0, double x1,
                                                            double y0, double y1, double* hi, double* lo) {
@@ -65,22 +95,18 @@ UAV_TARGET_BASELINE void ReceivedPowerKernels::box_bounds_baseline(const Receive
   box_bounds_body(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
 }
 
-double ReceivedPowerKernels::sum_at_body(const ReceivedPowerTable& table, const double* xs, const double* ys,
-                                         std::size_t count, double x, double y) {
-  constexpr std::size_t block = 128;
-  alignas(64) std::uint64_t bin[block];
-  alignas(64) double place[block];
-  const double floor = table.floor_sq_m2_, cap = table.cap_sq_m2_, scale = table.place_scale_;
-  const std::uint64_t base = table.base_bits_, mask = table.place_mask_;
-  constexpr std::uint64_t one = ReceivedPowerTable::kOneBits;
-  const int shift = table.shift_;
-  const ReceivedPowerTable::Sample* const samples = table.samples_.data();
-  double total = 0.0;
-  for (std::size_t first = 0; first < count; first += block) {
-    const std::size_t len = std::min(block, count - first);
-    const double* bx = xs + first;
-    const double* by = ys + first;
-    // Vectorised: each transmitter's bin and place in it (at_sq's and lerp's expressions).
+// The table's constants sum_at's loops read, as locals the loops keep in registers.
+struct ReceivedPowerKernels::Lookup {
+  double floor, cap, scale;
+  std::uint64_t base, mask;
+  int shift;
+  const ReceivedPowerTable::Sample* samples;
+
+  // Vectorised: each of the `len` transmitters' bin and place in it for the receiver at (x, y) (at_sq's
+  // and lerp's expressions).
+  void locate(const double* bx, const double* by, std::size_t len, double x, double y, std::uint64_t* bin,
+              double* place) const {
+    constexpr std::uint64_t one = ReceivedPowerTable::kOneBits;
     for (std::size_t j = 0; j < len; ++j) {
       const double dx = bx[j] - x;
       const double dy = by[j] - y;
@@ -89,13 +115,63 @@ double ReceivedPowerKernels::sum_at_body(const ReceivedPowerTable& table, const 
       bin[j] = offset >> shift;
       place[j] = (std::bit_cast<double>((offset & mask) | one) - 1.0) * scale;
     }
+  }
+  // One term of the sum: lerp at a located transmitter.
+  [[nodiscard]] double term(std::uint64_t bin, double place) const {
+    const ReceivedPowerTable::Sample& s = samples[bin];
+    return s.value + place * s.step;
+  }
+};
+
+ReceivedPowerKernels::Lookup ReceivedPowerKernels::lookup(const ReceivedPowerTable& table) {
+  return Lookup{table.floor_sq_m2_, table.cap_sq_m2_, table.place_scale_, table.base_bits_,
+                table.place_mask_,  table.shift_,     table.samples_.data()};
+}
+
+double ReceivedPowerKernels::sum_at_body(const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                         std::size_t count, double x, double y) {
+  constexpr std::size_t block = 128;
+  alignas(64) std::uint64_t bin[block];
+  alignas(64) double place[block];
+  const Lookup table_lookup = lookup(table);
+  double total = 0.0;
+  for (std::size_t first = 0; first < count; first += block) {
+    const std::size_t len = std::min(block, count - first);
+    table_lookup.locate(xs + first, ys + first, len, x, y, bin, place);
     // The lookups and the sum, in j order.
-    for (std::size_t j = 0; j < len; ++j) {
-      const ReceivedPowerTable::Sample& s = samples[bin[j]];
-      total += s.value + place[j] * s.step;
-    }
+    for (std::size_t j = 0; j < len; ++j) total += table_lookup.term(bin[j], place[j]);
   }
   return total;
+}
+
+void ReceivedPowerKernels::sum_at_each_body(const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                            std::size_t count, const double* rx, const double* ry,
+                                            std::size_t receivers, double* totals) {
+  constexpr std::size_t block = 128;
+  alignas(64) std::uint64_t bin[4][block];
+  alignas(64) double place[4][block];
+  const Lookup table_lookup = lookup(table);
+  std::size_t r = 0;
+  for (; r + 4 <= receivers; r += 4) {
+    // Four receivers' sums, each in j order as sum_at's, side by side.
+    double t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
+    for (std::size_t first = 0; first < count; first += block) {
+      const std::size_t len = std::min(block, count - first);
+      for (std::size_t k = 0; k < 4; ++k)
+        table_lookup.locate(xs + first, ys + first, len, rx[r + k], ry[r + k], bin[k], place[k]);
+      for (std::size_t j = 0; j < len; ++j) {
+        t0 += table_lookup.term(bin[0][j], place[0][j]);
+        t1 += table_lookup.term(bin[1][j], place[1][j]);
+        t2 += table_lookup.term(bin[2][j], place[2][j]);
+        t3 += table_lookup.term(bin[3][j], place[3][j]);
+      }
+    }
+    totals[r] = t0;
+    totals[r + 1] = t1;
+    totals[r + 2] = t2;
+    totals[r + 3] = t3;
+  }
+  for (; r < receivers; ++r) totals[r] = sum_at_body(table, xs, ys, count, rx[r], ry[r]);
 }
 
 void ReceivedPowerKernels::box_bounds_body(const ReceivedPowerTable& table, const double* xs, const double* ys,

@@ -120,6 +120,14 @@ class ReceivedPowerTable {
   /// same bits: uav/src/cpu_dispatch.h); the table lookups and the sum follow. No allocation.
   [[nodiscard]] double sum_at(const double* xs, const double* ys, std::size_t count, double x, double y) const;
 
+  /// sum_at for each of `receivers` receivers at (`rx[r]`, `ry[r]`) [m]: `totals[r]` [mW] gets the same bits
+  /// as sum_at(xs, ys, count, rx[r], ry[r]) (each receiver's terms summed in j order). Why: one receiver's
+  /// sum is a chain of dependent additions, which bounds sum_at at one addition's latency per pair; the
+  /// receivers here are taken four at a time, four independent chains over the same transmitters, so the
+  /// additions overlap and the transmitters are read once per four receivers. No allocation.
+  void sum_at_each(const double* xs, const double* ys, std::size_t count, const double* rx, const double* ry,
+                   std::size_t receivers, double* totals) const;
+
   /// Bounds for the approximate interference sum (approximate_interference.h), available when the table
   /// was built with radio.interference_tolerance > 0 (has_bounds()). For each of the `count`
   /// transmitters at (`xs[j]`, `ys[j]`) [m] and the box [x0, x1] × [y0, y1] [m]: hi[j] ≥ at_sq(ρ²) ≥ lo[j]
