@@ -1,4 +1,4 @@
-// The hot kernels' two builds (uav/src/cpu_dispatch.h: baseline x86-64 and AVX2) give the same bits, so
+// The hot kernels' builds (uav/src/cpu_dispatch.h: baseline x86-64, AVX2, AVX-512) give the same bits, so
 // that a run's outputs do not depend on the CPU it ran on. The repulsion kernel's builds are checked in
 // controllers/repulsion_candidates_test.cpp; the regression hashes (tests/regression) check whole runs.
 
@@ -27,11 +27,7 @@ using detail::ReceivedPowerKernels;
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
-std::vector<Isa> builds_this_cpu_runs() {
-  std::vector<Isa> builds{Isa::baseline};
-  if (detail::isa_available(Isa::avx2)) builds.push_back(Isa::avx2);
-  return builds;
-}
+std::vector<Isa> builds_this_cpu_runs() { return detail::available_isas(); }
 
 // Transmitters in a few shapes: random over 3 km, stacked on one spot, very far, at huge coordinates.
 struct Transmitters {
@@ -61,17 +57,29 @@ std::vector<Transmitters> transmitter_sets() {
   return sets;
 }
 
-TEST(CpuDispatch, TheBestBuildIsAvx2ExactlyWhereTheCpuRunsIt) {
+TEST(CpuDispatch, TheBestBuildIsTheWidestTheCpuRuns) {
   EXPECT_TRUE(detail::isa_available(Isa::baseline));
-  EXPECT_EQ(detail::best_isa(), detail::isa_available(Isa::avx2) ? Isa::avx2 : Isa::baseline);
+  const Isa widest = detail::isa_available(Isa::avx512) ? Isa::avx512
+                     : detail::isa_available(Isa::avx2)  ? Isa::avx2
+                                                         : Isa::baseline;
+  EXPECT_EQ(detail::best_isa(), widest);
+  const std::vector<Isa> builds = builds_this_cpu_runs();
+  ASSERT_FALSE(builds.empty());
+  EXPECT_EQ(builds.front(), Isa::baseline);
+  EXPECT_EQ(builds.back(), widest);
 #if UAV_AVX2_BUILD
   __builtin_cpu_init();
   EXPECT_EQ(detail::isa_available(Isa::avx2), __builtin_cpu_supports("avx2") != 0);
+  EXPECT_EQ(detail::isa_available(Isa::avx512), __builtin_cpu_supports("avx512f") != 0 &&
+                                                    __builtin_cpu_supports("avx512vl") != 0 &&
+                                                    __builtin_cpu_supports("avx512dq") != 0);
 #endif
-  // CI's machine has AVX2: there the comparisons below run both builds, not only one.
+  // CI's machine has AVX2 and AVX-512: there the comparisons below run every build, not only one.
   const char* require_all = std::getenv("UAVCOSIM_REQUIRE_ALL");
   if (require_all != nullptr && std::string(require_all) == "1") {
     EXPECT_TRUE(detail::isa_available(Isa::avx2)) << "UAVCOSIM_REQUIRE_ALL=1 and this CPU cannot run the AVX2 build";
+    EXPECT_TRUE(detail::isa_available(Isa::avx512))
+        << "UAVCOSIM_REQUIRE_ALL=1 and this CPU cannot run the AVX-512 build";
   }
 }
 

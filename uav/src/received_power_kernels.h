@@ -31,6 +31,8 @@ struct ReceivedPowerKernels {
                                 std::size_t count, double x, double y);
   static double sum_at_avx2(const ReceivedPowerTable& table, const double* xs, const double* ys, std::size_t count,
                             double x, double y);
+  static double sum_at_avx512(const ReceivedPowerTable& table, const double* xs, const double* ys, std::size_t count,
+                              double x, double y);
   static void sum_at_each_body(const ReceivedPowerTable& table, const double* xs, const double* ys,
                                std::size_t count, const double* rx, const double* ry, std::size_t receivers,
                                double* totals);
@@ -40,6 +42,9 @@ struct ReceivedPowerKernels {
   static void sum_at_each_avx2(const ReceivedPowerTable& table, const double* xs, const double* ys,
                                std::size_t count, const double* rx, const double* ry, std::size_t receivers,
                                double* totals);
+  static void sum_at_each_avx512(const ReceivedPowerTable& table, const double* xs, const double* ys,
+                                 std::size_t count, const double* rx, const double* ry, std::size_t receivers,
+                                 double* totals);
   static void box_bounds_body(const ReceivedPowerTable& table, const double* xs, const double* ys, std::size_t count,
                               double x0, double x1, double y0, double y1, double* hi, double* lo);
   static void box_bounds_baseline(const ReceivedPowerTable& table, const double* xs, const double* ys,
@@ -47,6 +52,8 @@ struct ReceivedPowerKernels {
                                   double* lo);
   static void box_bounds_avx2(const ReceivedPowerTable& table, const double* xs, const double* ys, std::size_t count,
                               double x0, double x1, double y0, double y1, double* hi, double* lo);
+  static void box_bounds_avx512(const ReceivedPowerTable& table, const double* xs, const double* ys, std::size_t count,
+                                double x0, double x1, double y0, double y1, double* hi, double* lo);
 };
 
 }  // namespace uav::detail

@@ -1,5 +1,5 @@
 // ReceivedPowerTable::sum_at and box_bounds (radio.h), the interference sums' inner loops, in a file of
-// their own, built once for baseline x86-64 and once for AVX2 (cpu_dispatch.h: the same bits; the file is
+// their own, built for baseline x86-64, AVX2 and AVX-512 (cpu_dispatch.h: the same bits; the file is
 // compiled with -ffp-contract=off, uav/CMakeLists.txt). Neither loop has a square root or a division:
 // the table is indexed by the bits of d² (radio.h).
 
@@ -33,31 +33,45 @@ namespace detail {
 double ReceivedPowerKernels::sum_at(Isa isa, const ReceivedPowerTable& table, const double* xs, const double* ys,
                                     std::size_t count, double x, double y) {
   assert(isa_available(isa));
-  return isa == Isa::avx2 ? sum_at_avx2(table, xs, ys, count, x, y) : sum_at_baseline(table, xs, ys, count, x, y);
+  switch (isa) {
+    case Isa::avx512: return sum_at_avx512(table, xs, ys, count, x, y);
+    case Isa::avx2: return sum_at_avx2(table, xs, ys, count, x, y);
+    case Isa::baseline: break;
+  }
+  return sum_at_baseline(table, xs, ys, count, x, y);
 }
 
 void ReceivedPowerKernels::sum_at_each(Isa isa, const ReceivedPowerTable& table, const double* xs, const double* ys,
                                        std::size_t count, const double* rx, const double* ry, std::size_t receivers,
                                        double* totals) {
   assert(isa_available(isa));
-  if (isa == Isa::avx2)
-    sum_at_each_avx2(table, xs, ys, count, rx, ry, receivers, totals);
-  else
-    sum_at_each_baseline(table, xs, ys, count, rx, ry, receivers, totals);
+  switch (isa) {
+    case Isa::avx512: return sum_at_each_avx512(table, xs, ys, count, rx, ry, receivers, totals);
+    case Isa::avx2: return sum_at_each_avx2(table, xs, ys, count, rx, ry, receivers, totals);
+    case Isa::baseline: break;
+  }
+  sum_at_each_baseline(table, xs, ys, count, rx, ry, receivers, totals);
 }
 
 void ReceivedPowerKernels::box_bounds(Isa isa, const ReceivedPowerTable& table, const double* xs, const double* ys,
                                       std::size_t count, double x0, double x1, double y0, double y1, double* hi,
                                       double* lo) {
   assert(isa_available(isa));
-  if (isa == Isa::avx2)
-    box_bounds_avx2(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
-  else
-    box_bounds_baseline(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+  switch (isa) {
+    case Isa::avx512: return box_bounds_avx512(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+    case Isa::avx2: return box_bounds_avx2(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+    case Isa::baseline: break;
+  }
+  box_bounds_baseline(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
 }
 
 UAV_TARGET_AVX2 double ReceivedPowerKernels::sum_at_avx2(const ReceivedPowerTable& table, const double* xs,
                                                          const double* ys, std::size_t count, double x, double y) {
+  return sum_at_body(table, xs, ys, count, x, y);
+}
+
+UAV_TARGET_AVX512 double ReceivedPowerKernels::sum_at_avx512(const ReceivedPowerTable& table, const double* xs,
+                                                           const double* ys, std::size_t count, double x, double y) {
   return sum_at_body(table, xs, ys, count, x, y);
 }
 
@@ -74,6 +88,13 @@ UAV_TARGET_AVX2 void ReceivedPowerKernels::sum_at_each_avx2(const ReceivedPowerT
   sum_at_each_body(table, xs, ys, count, rx, ry, receivers, totals);
 }
 
+UAV_TARGET_AVX512 void ReceivedPowerKernels::sum_at_each_avx512(const ReceivedPowerTable& table, const double* xs,
+                                                              const double* ys, std::size_t count, const double* rx,
+                                                              const double* ry, std::size_t receivers,
+                                                              double* totals) {
+  sum_at_each_body(table, xs, ys, count, rx, ry, receivers, totals);
+}
+
 UAV_TARGET_BASELINE void ReceivedPowerKernels::sum_at_each_baseline(const ReceivedPowerTable& table,
                                                                     const double* xs, const double* ys,
                                                                     std::size_t count, const double* rx,
@@ -85,6 +106,12 @@ UAV_TARGET_BASELINE void ReceivedPowerKernels::sum_at_each_baseline(const Receiv
 UAV_TARGET_AVX2 void ReceivedPowerKernels::box_bounds_avx2(const ReceivedPowerTable& table, const double* xs,
                                                            const double* ys, std::size_t count, double x0, double x1,
                                                            double y0, double y1, double* hi, double* lo) {
+  box_bounds_body(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
+}
+
+UAV_TARGET_AVX512 void ReceivedPowerKernels::box_bounds_avx512(const ReceivedPowerTable& table, const double* xs,
+                                                             const double* ys, std::size_t count, double x0, double x1,
+                                                             double y0, double y1, double* hi, double* lo) {
   box_bounds_body(table, xs, ys, count, x0, x1, y0, y1, hi, lo);
 }
 

@@ -103,11 +103,9 @@ TEST(RepulsionCandidates, TheSumsLoseThePerPairTermsBitsInsideTheSetAndStayAsThe
   list.x_m[8] = user.x() + std::nextafter(300.0, 400.0), list.y_m[8] = user.y();
   const double eps = 1e-4, weight = 3.75;
   const int serving = 3 * 10, attractor = 3 * 11;
-  // Every build of the kernel this CPU runs (cpu_dispatch.h: baseline x86-64 and AVX2), and the one
+  // Every build of the kernel this CPU runs (cpu_dispatch.h: baseline x86-64, AVX2, AVX-512), and the one
   // repulsion_accumulate picks: each gives the scalar expression's bits.
-  std::vector<detail::Isa> builds{detail::Isa::baseline};
-  if (detail::isa_available(detail::Isa::avx2)) builds.push_back(detail::Isa::avx2);
-  for (const detail::Isa isa : builds)
+  for (const detail::Isa isa : detail::available_isas())
   for (const bool dispatched : {false, true})
   for (const int pushed_channel : {-1, 1}) {
     SCOPED_TRACE(::testing::Message() << "isa " << static_cast<int>(isa) << (dispatched ? ", dispatched" : "")

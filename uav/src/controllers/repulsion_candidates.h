@@ -79,7 +79,7 @@ class RepulsionCandidates {
 /// of a bin share its list, so their sums stay in the list's order, in vector lanes, instead of a scalar
 /// scatter into every pushed UAV's column per pair (qos.cpp adds each list's sums to the columns once per
 /// chunk of users). One branch-free loop that GCC vectorises (repulsion_kernel.cpp is compiled with
-/// -fno-math-errno, which changes no result), with AVX2 when the CPU has it (the same bits:
+/// -fno-math-errno, which changes no result), with AVX2 or AVX-512 when the CPU has them (the same bits:
 /// cpu_dispatch.h).
 void repulsion_accumulate(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
                           int serving, int attractor, int pushed_channel, double range_sq_m2, double* acc_x,

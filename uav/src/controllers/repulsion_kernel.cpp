@@ -2,7 +2,7 @@
 // own: compiled with -fno-math-errno (uav/CMakeLists.txt) so that GCC vectorises std::sqrt and the
 // divisions (sqrtpd, divpd); with errno semantics it keeps a scalar call path for negative arguments,
 // which cannot occur here (1 + ε‖z‖² ≥ 1). Square roots and quotients are correctly rounded either way.
-// Built once for baseline x86-64 and once for AVX2, with the same bits (cpu_dispatch.h).
+// Built for baseline x86-64, AVX2 and AVX-512, with the same bits (cpu_dispatch.h).
 
 #include "repulsion_candidates.h"
 
@@ -60,6 +60,12 @@ UAV_TARGET_AVX2 void terms_avx2(const CandidateList& list, double x, double y, d
   terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
 }
 
+UAV_TARGET_AVX512 void terms_avx512(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
+                                    int serving, int attractor, int pushed_channel, double range_sq_m2, double* acc_x,
+                                    double* acc_y, double* acc_count) {
+  terms_any_isa(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
+}
+
 UAV_TARGET_BASELINE void terms_baseline(const CandidateList& list, double x, double y, double epsilon_per_m2,
                                         double weight, int serving, int attractor, int pushed_channel,
                                         double range_sq_m2, double* acc_x, double* acc_y, double* acc_count) {
@@ -72,10 +78,17 @@ void repulsion_accumulate_for(Isa isa, const CandidateList& list, double x, doub
                               double weight, int serving, int attractor, int pushed_channel, double range_sq_m2,
                               double* acc_x, double* acc_y, double* acc_count) {
   assert(isa_available(isa));
-  if (isa == Isa::avx2)
-    terms_avx2(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
-  else
-    terms_baseline(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y, acc_count);
+  switch (isa) {
+    case Isa::avx512:
+      return terms_avx512(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x,
+                          acc_y, acc_count);
+    case Isa::avx2:
+      return terms_avx2(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x,
+                        acc_y, acc_count);
+    case Isa::baseline: break;
+  }
+  terms_baseline(list, x, y, epsilon_per_m2, weight, serving, attractor, pushed_channel, range_sq_m2, acc_x, acc_y,
+                 acc_count);
 }
 
 void repulsion_accumulate(const CandidateList& list, double x, double y, double epsilon_per_m2, double weight,
