@@ -445,12 +445,19 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
 
     // SUMO never reads the swarm, so SUMO's step k+1 (on this thread: libsumo is used from one
     // thread only) runs while the swarm takes step k on a second thread. Frames keep their order,
-    // so every output is what a sequential run writes. Three frames circulate: SUMO runs at most
-    // two steps ahead. Without run.overlap_sumo the swarm takes each frame here, in the sequential
-    // order, and no second thread starts: a sweep's runs then use one core each.
+    // so every output is what a sequential run writes. `frames` frames circulate: SUMO runs at most
+    // frames − 1 steps ahead. Why 8: the two sides' costs per step vary at different times
+    // (SUMO's while the crowd departs, the swarm's at a k-means re-plan or a burst of switches), and
+    // a lead of a few steps lets each absorb the other's bursts instead of waiting (measured at city
+    // scale, docs/performance.md: k-means 1.90 → 1.80 s, the paper reading 1.65 → 1.55 s; 16 frames
+    // gave no more; a frame holds the crowd, ~1 MB at 20,000 walkers). With a live view, 3: the UAVs
+    // drawn trail the persons drawn by the frames waiting. Without run.overlap_sumo the swarm takes
+    // each frame here, in the sequential order, and no second thread starts: a sweep's runs then use
+    // one core each.
     const bool overlap = scenario.run.overlap_sumo;
+    const int frames = live_view != nullptr ? 3 : 8;
     Channel<CrowdFrame> full, empty;
-    for (int i = 0; i < (overlap ? 3 : 1); ++i) empty.push(CrowdFrame{});
+    for (int i = 0; i < (overlap ? frames : 1); ++i) empty.push(CrowdFrame{});
     std::exception_ptr swarm_error;
     std::thread swarm_thread;
     if (overlap)
