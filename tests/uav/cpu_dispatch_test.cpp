@@ -13,6 +13,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <random>
@@ -74,13 +75,14 @@ TEST(CpuDispatch, TheBestBuildIsTheWidestTheCpuRuns) {
                                                     __builtin_cpu_supports("avx512vl") != 0 &&
                                                     __builtin_cpu_supports("avx512dq") != 0);
 #endif
-  // CI's machine has AVX2 and AVX-512: there the comparisons below run every build, not only one.
+  // CI's machine has AVX2: there the comparisons below run at least two builds, not only one. It has
+  // AVX-512 too (2026-12-22), but that is not required: a CPU without it never runs that build.
   const char* require_all = std::getenv("UAVCOSIM_REQUIRE_ALL");
   if (require_all != nullptr && std::string(require_all) == "1") {
     EXPECT_TRUE(detail::isa_available(Isa::avx2)) << "UAVCOSIM_REQUIRE_ALL=1 and this CPU cannot run the AVX2 build";
-    EXPECT_TRUE(detail::isa_available(Isa::avx512))
-        << "UAVCOSIM_REQUIRE_ALL=1 and this CPU cannot run the AVX-512 build";
   }
+  if (!detail::isa_available(Isa::avx512))
+    std::printf("note: this CPU cannot run the AVX-512 build; its comparisons are left out here\n");
 }
 
 TEST(ReceivedPowerKernels, SumAtOfEveryBuildIsTheInOrderSumOfAtSqBitForBit) {

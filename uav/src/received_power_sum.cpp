@@ -1,6 +1,6 @@
-// ReceivedPowerTable::sum_at and box_bounds (radio.h), the interference sums' inner loops, in a file of
-// their own, built for baseline x86-64, AVX2 and AVX-512 (cpu_dispatch.h: the same bits; the file is
-// compiled with -ffp-contract=off, uav/CMakeLists.txt). Neither loop has a square root or a division:
+// ReceivedPowerTable::sum_at, sum_at_each and box_bounds (radio.h), the interference sums' inner loops, in
+// a file of their own, built for baseline x86-64, AVX2 and AVX-512 (cpu_dispatch.h: the same bits; the
+// file is compiled with -ffp-contract=off, uav/CMakeLists.txt). No loop has a square root or a division:
 // the table is indexed by the bits of d² (radio.h).
 
 #include "received_power_kernels.h"
