@@ -55,7 +55,7 @@ void compute_rates(const Users& users, const SwarmState& state, const Associatio
 
   detail::for_each_chunk(n, threads, [&](int, int begin, int end) {
     // Served users wait per channel until kBatch of them can be summed together against that channel's
-    // UAVs (ReceivedPowerTable::sum_at_each: the same bits as one sum_at each, ~1.2× faster a pair).
+    // UAVs (ReceivedPowerTable::sum_at_each: the same bits as one sum_at each, 1.2–1.4× faster a pair).
     constexpr int kBatch = 8;
     struct Batch {
       int count = 0;

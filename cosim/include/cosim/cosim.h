@@ -39,9 +39,10 @@
 /// Two threads: SUMO never reads the swarm, so the loop body after `crowd.update` (failures, the
 /// swarm's steps, recording, publishing views) runs on a second thread, on a copy of the crowd (a
 /// frame), while SUMO computes the next steps; at most seven frames wait (two with a live view).
-/// Frames are taken in order, so the outputs are byte for byte those of the sequential loop above. SUMO (libsumo, libtraci) is called
-/// from the first thread only: a view published by the swarm thread waits in a one-slot mailbox that the
-/// SUMO thread empties before each step, so the UAVs drawn trail the persons drawn by one to three steps;
+/// Frames are taken in order, so the outputs are byte for byte those of the sequential loop above.
+/// SUMO (libsumo, libtraci) is called from the first thread only: a view published by the swarm thread
+/// waits in a one-slot mailbox that the SUMO thread empties before each step, so the UAVs drawn trail the
+/// persons drawn by one to three steps;
 /// a view not taken before the next is published is dropped, and so is any the live view draws no time for
 /// (sumo-gui draws at most 25 a second of wall time). Views only ever flow from the swarm to SUMO, which
 /// is why a run with --gui writes the same CSVs as one without. `run.overlap_sumo = false` runs the

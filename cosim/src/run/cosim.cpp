@@ -450,7 +450,7 @@ json run_cosimulation(const Scenario& scenario, PersonSource& source, const std:
     // (SUMO's while the crowd departs, the swarm's at a k-means re-plan or a burst of switches), and
     // a lead of a few steps lets each absorb the other's bursts instead of waiting (measured at city
     // scale, docs/performance.md: k-means 1.90 → 1.80 s, the paper reading 1.65 → 1.55 s; 16 frames
-    // gave no more; a frame holds the crowd, ~1 MB at 20,000 walkers). With a live view, 3: the UAVs
+    // gave no more; a frame holds the crowd, ~1.4 MB at 20,000 walkers). With a live view, 3: the UAVs
     // drawn trail the persons drawn by the frames waiting. Without run.overlap_sumo the swarm takes
     // each frame here, in the sequential order, and no second thread starts: a sweep's runs then use
     // one core each.

@@ -122,9 +122,10 @@ class ReceivedPowerTable {
 
   /// sum_at for each of `receivers` receivers at (`rx[r]`, `ry[r]`) [m]: `totals[r]` [mW] gets the same bits
   /// as sum_at(xs, ys, count, rx[r], ry[r]) (each receiver's terms summed in j order). Why: one receiver's
-  /// sum is a chain of dependent additions, which bounds sum_at at one addition's latency per pair; the
-  /// receivers here are taken four at a time, four independent chains over the same transmitters, so the
-  /// additions overlap and the transmitters are read once per four receivers. No allocation.
+  /// sum is a chain of dependent additions; here the receivers are taken four at a time, four independent
+  /// chains over the same transmitters, so that their additions overlap and the transmitters' coordinates
+  /// are read once per four receivers: 1.2–1.4× the pairs a second of sum_at (docs/performance.md).
+  /// No allocation.
   void sum_at_each(const double* xs, const double* ys, std::size_t count, const double* rx, const double* ry,
                    std::size_t receivers, double* totals) const;
 
