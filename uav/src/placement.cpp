@@ -281,7 +281,8 @@ Placement plan_kmeans(const Users& users, const SwarmState& state, const FleetPa
   plan.channels = state.channels;
   plan.cluster_of_uav.assign(static_cast<std::size_t>(m), -1);
   if (alive.empty()) return plan;
-  plan.clustering = capacity_kmeans(users, static_cast<int>(alive.size()), fleet.capacity, kKmeansMaxIterations, threads);
+  plan.clustering =
+      capacity_kmeans(users, static_cast<int>(alive.size()), fleet.capacity, kKmeansMaxIterations, threads);
   const Eigen::Matrix2Xd& centres = plan.clustering.centres_m;
   const auto k = centres.cols();
 

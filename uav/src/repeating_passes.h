@@ -1,7 +1,7 @@
 #pragma once
 // Iterating passes of a deterministic map, skipping what a cycle would repeat. Why: the constraint
 // filter's Gauss–Seidel projection (constraints.cpp) runs up to 64 passes, and on a packed group that it
-// cannot open its velocities fall into a cycle (period 2 on the city benchmark, after about 20 passes):
+// cannot open its velocities fall into a cycle (period 2 on the city benchmark, after about 7 passes):
 // the remaining passes only repeat it, at 0.27 ms each. When a pass is a function of the state alone, a
 // state equal bit for bit to the state after an earlier pass starts the same passes again, so the state
 // the last pass would end on is known, and taking it gives exactly the result of running every pass.

@@ -31,9 +31,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
 #include <iterator>
 #include <memory>
-#include <exception>
 #include <optional>
 #include <string>
 #include <utility>
