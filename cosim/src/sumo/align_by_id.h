@@ -2,11 +2,11 @@
 /// @file align_by_id.h
 /// Per-person state carried from one id list to the next (the plan predictor's plans, sumo_coupling.inc):
 /// a person in both lists keeps its item, a new one starts from a default item, and the items of persons
-/// that left are dropped. Why a merge: SUMO lists persons in id order, and from one step to the next the
-/// list only gains joiners and loses leavers, so the two sorted lists are merged with string comparisons
-/// on contiguous memory; while a crowd of 20,000 departs the list changes every step, and hashing every id
-/// cost 9 ms a step (the merge 2.3 ms, when the items are pointers). Lists in any other order are matched
-/// by hashing.
+/// that left are dropped. Sorted lists (SUMO's) are merged (users/sorted_id_merge.h): while a crowd of
+/// 20,000 departs the list changes every step, and hashing every id cost 9 ms a step (the merge 2.3 ms,
+/// when the items are pointers). Lists in any other order are matched by hashing.
+
+#include "users/sorted_id_merge.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -26,12 +26,9 @@ void align_by_id(const std::vector<std::string>& ids, std::vector<std::string>& 
                  std::vector<Item>& buffer) {
   buffer.resize(ids.size());
   if (std::is_sorted(ids.begin(), ids.end()) && std::is_sorted(known_ids.begin(), known_ids.end())) {
-    std::size_t j = 0;
-    for (std::size_t i = 0; i < ids.size(); ++i) {
-      while (j < known_ids.size() && known_ids[j] < ids[i]) ++j;
-      const bool kept = j < known_ids.size() && known_ids[j] == ids[i];
-      buffer[i] = kept ? std::move(items[j++]) : Item{};
-    }
+    merge_sorted_ids(
+        known_ids, ids, [&](std::size_t i, std::size_t j) { buffer[i] = std::move(items[j]); },
+        [&](std::size_t i) { buffer[i] = Item{}; }, [](std::size_t) {});
   } else {
     std::unordered_map<std::string_view, std::size_t> index_of;
     index_of.reserve(known_ids.size());

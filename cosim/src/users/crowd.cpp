@@ -8,6 +8,8 @@
 
 #include "cosim/crowd.h"
 
+#include "users/sorted_id_merge.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -96,37 +98,27 @@ void Crowd::predict(PersonSource& source) {
   predictor_used_ = "velocity";
 }
 
-// SUMO lists persons in id order (its person table is a std::map), and from one step to the next the list
-// only gains joiners and loses leavers. Merging the sorted lists then finds both with string comparisons on
-// contiguous memory: persons that stay cost no hashing, only joiners and leavers touch known_.
+// SUMO lists persons in id order: merging the sorted lists (sorted_id_merge.h) finds joiners and leavers
+// with string comparisons on contiguous memory; persons that stay cost no hashing, only joiners and
+// leavers touch known_.
 void Crowd::merge_sorted(PersonSource& source) {
-  const std::size_t n = ids_.size();
-  const std::size_t n_previous = previous_ids_.size();
-  std::size_t j = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string& id = ids_[i];
-    int order = 1;  // > 0: this person is not in the previous list (a joiner).
-    while (j < n_previous && (order = previous_ids_[j].compare(id)) < 0) {
-      known_.erase(previous_ids_[j]);  // Listed before, skipped now: left.
-      ++left_last_;
-      ++j;
-    }
-    if (j < n_previous && order == 0) {
-      users_.classes[i] = previous_classes_[j];
-      users_.target_rate_mbps[i] = previous_targets_mbps_[j];
-      users_.ids[i] = previous_keys_[j];
-      ++j;
-      continue;
-    }
-    const Known& known = admit(source, id);
-    users_.classes[i] = known.qos.user_class;
-    users_.target_rate_mbps[i] = known.qos.target_mbps;
-    users_.ids[i] = known.key;
-  }
-  for (; j < n_previous; ++j) {
-    known_.erase(previous_ids_[j]);
-    ++left_last_;
-  }
+  detail::merge_sorted_ids(
+      previous_ids_, ids_,
+      [&](std::size_t i, std::size_t j) {
+        users_.classes[i] = previous_classes_[j];
+        users_.target_rate_mbps[i] = previous_targets_mbps_[j];
+        users_.ids[i] = previous_keys_[j];
+      },
+      [&](std::size_t i) {
+        const Known& known = admit(source, ids_[i]);
+        users_.classes[i] = known.qos.user_class;
+        users_.target_rate_mbps[i] = known.qos.target_mbps;
+        users_.ids[i] = known.key;
+      },
+      [&](std::size_t j) {
+        known_.erase(previous_ids_[j]);
+        ++left_last_;
+      });
 }
 
 // Any order: one lookup per person, then a sweep of the persons not seen in this update.
