@@ -82,7 +82,9 @@ TEST(PythonController, StateExposesTheDocumentedReadOnlyArrays) {
 class Controller:
     def __init__(self, params, fleet):
         assert params == {"speed_mps": 12.0, "gain_per_s": 1.5}, params
-        for k in ("altitude_m", "comm_range_m", "min_separation_m", "capacity", "channels", "max_speed_mps", "max_accel_mps2"):
+        for k in ("altitude_m", "comm_range_m", "min_separation_m", "capacity", "channels", "max_speed_mps", "max_accel_mps2",
+                  "tx_power_dbm", "noise_dbm", "bandwidth_hz", "carrier_hz", "pathloss_exponent", "eta_los_db",
+                  "eta_nlos_db", "env_a", "env_b"):
             assert k in fleet, k
         assert fleet["capacity"] == 80 and fleet["channels"] == 8 and fleet["altitude_m"] == 100.0, fleet
     def control(self, state):
@@ -93,7 +95,7 @@ class Controller:
                                   ("user_position_m", (m, 2), "f"), ("user_key", (m,), "i"),
                                   ("user_premium", (m,), "b"), ("user_target_mbps", (m,), "f"),
                                   ("user_rate_mbps", (m,), "f"), ("user_uav", (m,), "i"),
-                                  ("user_anticipated_position_m", (m, 2), "f")):
+                                  ("user_sinr_db", (m,), "f"), ("user_anticipated_position_m", (m, 2), "f")):
             a = getattr(state, name)
             assert isinstance(a, np.ndarray) and a.shape == shape and a.dtype.kind == kind, (name, a.shape, a.dtype)
             assert not a.flags.writeable, name
@@ -147,6 +149,94 @@ class Controller:
     }
   }
   EXPECT_TRUE(before && after);
+}
+
+// The received-power helper is the rates' own table and sum: the link budget's closed form for one
+// transmitter (within the table's stated 5e-6), sums in transmitter order, and every served user's SINR
+// and rate recomputed from it bit for bit, on two channels (UAV 0 moves to channel 1 at t = 0.5 s).
+TEST(PythonController, ReceivedPowerIsTheRatesOwnTableAndReproducesEveryUsersSinrAndRate) {
+  const auto dir = fresh_dir("py-power");
+  const auto module = write_file(dir, "power.py", R"(import math, os
+import numpy as np
+class Controller:
+    def __init__(self, params, fleet):
+        self.f = fleet
+        self.checks = []
+    def closed_form_mw(self, d):
+        # radio.cpp's received_power_mw: Al-Hourani's mean path loss at horizontal distance d.
+        f = self.f
+        h = f["altitude_m"]
+        theta = math.atan2(h, d) * 180.0 / math.pi
+        p_los = 1.0 / (1.0 + f["env_a"] * math.exp(-f["env_b"] * (theta - f["env_a"])))
+        free = 4.0 * math.pi * f["carrier_hz"] * math.hypot(d, h) / 299792458.0
+        loss = 10.0 * f["pathloss_exponent"] * math.log10(free) + p_los * f["eta_los_db"] + (1.0 - p_los) * f["eta_nlos_db"]
+        return 10.0 ** ((f["tx_power_dbm"] - loss) / 10.0)
+    def channels(self, state):
+        c = np.array(state.uav_channel)
+        if state.time_s >= 0.5:
+            c[0] = 1
+        return c
+    def control(self, state):
+        n = len(state.uav_alive)
+        late = state.time_s >= 1.0
+        if len(self.checks) < 2 or (late and len(self.checks) < 4):
+            self.check(state, late)
+        return np.zeros((n, 2))
+    def check(self, state, late):
+        for d in (0.0, 0.5, 7.0, 100.0, 282.0, 1000.0, 5000.0):
+            got = state.received_power_mw([[d, 0.0]], [[0.0, 0.0]])
+            assert got.shape == (1,) and got.dtype == np.float64, (got.shape, got.dtype)
+            want = self.closed_form_mw(d)
+            assert abs(got[0] - want) <= 5e-6 * want, (d, got[0], want)
+        tx = np.array([[0.0, 0.0], [30.0, -40.0], [250.0, 10.0]])
+        rx = np.array([[5.0, 5.0], [100.0, 0.0]])
+        both = state.received_power_mw(rx, tx)
+        for r in range(2):
+            one_by_one = 0.0
+            for t in range(3):
+                one_by_one += state.received_power_mw(rx[r:r + 1], tx[t:t + 1])[0]
+            assert both[r] == one_by_one, (r, both[r], one_by_one)
+        assert state.received_power_mw(np.zeros((0, 2)), tx).shape == (0,)
+        assert (state.received_power_mw(rx, np.zeros((0, 2))) == 0.0).all()
+        # rates.cpp: the serving channel's alive UAVs in index order, less the serving UAV's own term.
+        noise_mw = 10.0 ** (self.f["noise_dbm"] / 10.0)
+        served = np.flatnonzero(state.user_uav >= 0)
+        assert len(served) > 100, len(served)
+        for k in served:
+            i = int(state.user_uav[k])
+            group = np.flatnonzero(state.uav_alive & (state.uav_channel == state.uav_channel[i]))
+            me = state.user_position_m[k:k + 1]
+            total = state.received_power_mw(me, state.uav_position_m[group])[0]
+            signal = state.received_power_mw(me, state.uav_position_m[i:i + 1])[0]
+            sinr = signal / (noise_mw + max(0.0, total - signal))
+            assert 10.0 * math.log10(sinr) == state.user_sinr_db[k], (k, 10.0 * math.log10(sinr), state.user_sinr_db[k])
+            assert self.f["bandwidth_hz"] * math.log2(1.0 + sinr) / 1e6 == state.user_rate_mbps[k], k
+        assert np.isneginf(state.user_sinr_db[state.user_uav < 0]).all()
+        self.checks.append((round(state.time_s, 1), len(served), int((state.uav_channel == 1).sum())))
+        with open(os.path.join(os.path.dirname(__file__), "checks.txt"), "w") as out:
+            out.write(repr(self.checks))
+)");
+  const CommandResult r = run_module(dir, module);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The checks ran at 0.1 and 0.2 s (one channel), then at 1.0 and 1.1 s (UAV 0 on channel 1).
+  EXPECT_EQ(read_text(dir / "checks.txt").substr(0, 7), "[(0.1, ") << read_text(dir / "checks.txt");
+  EXPECT_TRUE(contains(read_text(dir / "checks.txt"), "(1.1, ")) << read_text(dir / "checks.txt");
+  EXPECT_TRUE(contains(read_text(dir / "checks.txt"), ", 1)]")) << read_text(dir / "checks.txt");
+}
+
+TEST(PythonController, ReceivedPowerOfBadPositionsStopsTheRunWithAClearMessage) {
+  const auto dir = fresh_dir("py-power-shape");
+  const CommandResult r =
+      run_module(dir, control_returning(dir, "np.zeros((n, 2)) + state.received_power_mw(np.zeros(3), [[0.0, 0.0]])[0]"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_LT(r.exit_code, 128);
+  EXPECT_TRUE(contains(r.output, "received_power_mw: receivers must have shape (n, 2), got (3,)")) << r.output;
+  EXPECT_FALSE(has_complete_summary(dir / "out"));
+  const auto dir2 = fresh_dir("py-power-nan");
+  const CommandResult nan = run_module(
+      dir2, control_returning(dir2, "np.zeros((n, 2)) + state.received_power_mw([[0.0, 0.0]], [[1.0, 2.0], [np.nan, 0.0]])[0]"));
+  EXPECT_NE(nan.exit_code, 0);
+  EXPECT_TRUE(contains(nan.output, "received_power_mw: transmitters[1] is not finite")) << nan.output;
 }
 
 // --- refused before the run starts: nothing written ---------------------------------------------------

@@ -29,6 +29,41 @@ struct StateView {
   std::vector<std::int64_t> keys;  // user_key, built on first use
 };
 
+// Horizontal positions [m] handed to State.received_power_mw, as coordinate columns.
+struct Positions {
+  std::vector<double> xs, ys;
+};
+
+// `value` as an (n, 2) array of finite float64 positions (anything numpy.asarray converts: lists too),
+// split into columns; a ValueError naming `name` otherwise. Call with the GIL held.
+Positions positions_argument(const py::object& value, const char* name) {
+  const py::module_ numpy = py::module_::import("numpy");
+  py::array a;
+  try {
+    a = numpy.attr("asarray")(value, py::arg("dtype") = "float64");
+  } catch (py::error_already_set& e) {
+    throw py::value_error(std::string("received_power_mw: ") + name + " must be an array of float64 positions [m], shape (n, 2): " +
+                          py::str(e.value()).cast<std::string>());
+  }
+  if (a.ndim() != 2 || a.shape(1) != 2) {
+    std::string shape = "(";
+    for (py::ssize_t d = 0; d < a.ndim(); ++d) shape += (d > 0 ? ", " : "") + std::to_string(a.shape(d));
+    if (a.ndim() == 1) shape += ",";
+    throw py::value_error(std::string("received_power_mw: ") + name + " must have shape (n, 2), got " + shape + ")");
+  }
+  const auto u = py::array_t<double>(a).unchecked<2>();
+  Positions p;
+  p.xs.resize(static_cast<std::size_t>(u.shape(0)));
+  p.ys.resize(p.xs.size());
+  for (py::ssize_t r = 0; r < u.shape(0); ++r) {
+    p.xs[static_cast<std::size_t>(r)] = u(r, 0);
+    p.ys[static_cast<std::size_t>(r)] = u(r, 1);
+    if (!std::isfinite(u(r, 0)) || !std::isfinite(u(r, 1)))
+      throw py::value_error(std::string("received_power_mw: ") + name + "[" + std::to_string(r) + "] is not finite");
+  }
+  return p;
+}
+
 }  // namespace
 
 }  // namespace cosim
@@ -117,6 +152,26 @@ PYBIND11_EMBEDDED_MODULE(_uavcosim, m) {
                                const auto& u = state(self).view->association.serving_uav;
                                return vector(py::dtype::of<int>(), u.size(), sizeof(int), u.data(), self);
                              })
+      .def_property_readonly("user_sinr_db",
+                             [state, vector](const py::object& self) {
+                               const auto& q = state(self).view->qos.sinr_db;
+                               return vector(py::dtype::of<double>(), q.size(), sizeof(double), q.data(), self);
+                             })
+      .def(
+          "received_power_mw",
+          [state](const py::object& self, const py::object& receivers, const py::object& transmitters) {
+            const uav::ControlView& v = *state(self).view;
+            if (v.power == nullptr) throw std::runtime_error("received_power_mw: this state has no link budget");
+            const auto rx = cosim::positions_argument(receivers, "receivers");
+            const auto tx = cosim::positions_argument(transmitters, "transmitters");
+            py::array_t<double> totals(static_cast<py::ssize_t>(rx.xs.size()));
+            v.power->sum_at_each(tx.xs.data(), tx.ys.data(), tx.xs.size(), rx.xs.data(), rx.ys.data(), rx.xs.size(),
+                                 totals.mutable_data());
+            return totals;
+          },
+          py::arg("receivers"), py::arg("transmitters"),
+          "Received power [mW] at each receiver (k, 2) [m], summed over the transmitters (j, 2) [m] in their order "
+          "at the UAVs' altitude: the table and the order of the swarm's interference sums (radio.h).")
       .def(
           "users_in_range",
           [state, vector](const py::object& self, long i) {
@@ -193,6 +248,16 @@ py::dict fleet_dict(const uav::ControllerSetup& setup) {
   fleet["max_speed_mps"] = p.dynamics.max_speed_mps;
   fleet["max_accel_mps2"] = p.dynamics.max_accel_mps2;
   fleet["uav_count"] = setup.uav_count;
+  // The link budget (radio.h), for a controller that computes SINR or rate itself.
+  fleet["tx_power_dbm"] = p.radio.tx_power_dbm;
+  fleet["noise_dbm"] = p.radio.noise_dbm;
+  fleet["bandwidth_hz"] = p.radio.bandwidth_hz;
+  fleet["carrier_hz"] = p.radio.carrier_hz;
+  fleet["pathloss_exponent"] = p.radio.pathloss_exponent;
+  fleet["eta_los_db"] = p.radio.eta_los_db;
+  fleet["eta_nlos_db"] = p.radio.eta_nlos_db;
+  fleet["env_a"] = p.radio.env_a;
+  fleet["env_b"] = p.radio.env_b;
   return fleet;
 }
 
