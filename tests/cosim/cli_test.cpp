@@ -161,6 +161,45 @@ TEST(Cli, VersionOnTheProgramAndEverySubcommandNamesUavcosimAndSumo) {
   }
 }
 
+// UAVCOSIM_ISA caps the hot kernels' build (uav/kernels.h); every build gives the same bits, so a run of
+// real SUMO walkers writes the same bytes under each (at the outputs' printed precision: a kernel 1e-9 off
+// fails this, 1e-15 does not; tests/uav/cpu_dispatch_test.cpp compares the kernels' bits), and --version
+// says which ran. A wrong value stops any command before it starts, naming the variable.
+TEST(Cli, EveryKernelBuildWritesTheSameBytesAndAWrongUavcosimIsaIsAUsageError) {
+  const auto dir = fresh_dir("cli-isa");
+  const std::string scenario = quoted(fixture("scenarios/walk.toml"));
+  const std::vector<std::string> files = {"uavs.csv", "users.csv", "timeseries.csv"};
+  std::vector<std::string> reference;
+  for (const std::string isa : {"", "avx2", "baseline"}) {
+    const std::string env = isa.empty() ? "" : "UAVCOSIM_ISA=" + isa + " ";
+    const std::filesystem::path out = dir / (isa.empty() ? "default" : isa);
+    const auto r = run_command(env + cosim::testing::uavcosim_command() + " run " + scenario + " --out " + quoted(out) +
+                               " --quiet --set control.reading=robust --set run.duration_s=8 2>&1");
+    ASSERT_EQ(r.exit_code, 0) << isa << ": " << r.output;
+    for (std::size_t f = 0; f < files.size(); ++f) {
+      const std::string bytes = read_text(out / files[f]);
+      ASSERT_GT(bytes.size(), 1000U) << files[f];
+      if (isa.empty()) {
+        reference.push_back(bytes);
+      } else {
+        EXPECT_TRUE(bytes == reference[f]) << files[f] << " differs under UAVCOSIM_ISA=" << isa;
+      }
+    }
+    const auto v = run_command(env + cosim::testing::uavcosim_command() + " --version 2>&1");
+    ASSERT_EQ(v.exit_code, 0) << v.output;
+    if (isa == "baseline") {
+      EXPECT_NE(v.output.find("kernels: baseline ("), std::string::npos) << v.output;
+    }
+    EXPECT_NE(v.output.find("kernels: "), std::string::npos) << v.output;
+  }
+  const auto wrong = run_command("UAVCOSIM_ISA=avx " + cosim::testing::uavcosim_command() + " run " + scenario +
+                                 " --out " + quoted(dir / "wrong") + " --quiet 2>&1");
+  EXPECT_EQ(wrong.exit_code, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("UAVCOSIM_ISA = \"avx\": must be baseline, avx2 or avx512"), std::string::npos)
+      << wrong.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "wrong"));
+}
+
 TEST(Cli, AMistypedSubcommandIsNamedWithTheClosestAndExits2) {
   auto r = run_uavcosim("rn x.toml");
   EXPECT_EQ(r.exit_code, 2);

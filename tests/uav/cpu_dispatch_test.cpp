@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -191,6 +192,40 @@ TEST(ReceivedPowerKernels, BoxBoundsOfEveryBuildAreTheBaselineBuildsBitForBit) {
       }
     }
   }
+}
+
+// UAVCOSIM_ISA (cpu_dispatch.h): a cap on the build the kernels run, by the names --version prints.
+TEST(IsaCap, TheThreeNamesAndNothingElseAreAcceptedAndAnUnsetOrEmptyValueCapsNothing) {
+  EXPECT_EQ(detail::parse_isa_cap(nullptr), Isa::avx512);
+  EXPECT_EQ(detail::parse_isa_cap(""), Isa::avx512);
+  for (const Isa isa : {Isa::baseline, Isa::avx2, Isa::avx512})
+    EXPECT_EQ(detail::parse_isa_cap(detail::isa_name(isa)), isa) << detail::isa_name(isa);
+  for (const char* wrong : {"AVX2", "sse2", "avx", " avx2", "native"}) {
+    try {
+      (void)detail::parse_isa_cap(wrong);
+      ADD_FAILURE() << wrong << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("UAVCOSIM_ISA = \"" + std::string(wrong) + "\""), std::string::npos) << message;
+      EXPECT_NE(message.find("baseline, avx2 or avx512"), std::string::npos) << message;
+    }
+  }
+}
+
+TEST(IsaCap, TheBuildUnderACapIsTheFastestThisCpuRunsThatDoesNotExceedIt) {
+  const std::vector<Isa> runs = builds_this_cpu_runs();
+  for (const Isa cap : {Isa::baseline, Isa::avx2, Isa::avx512}) {
+    const Isa chosen = detail::best_isa_under(cap);
+    EXPECT_LE(chosen, cap) << detail::isa_name(cap);
+    EXPECT_TRUE(detail::isa_available(chosen)) << detail::isa_name(cap);
+    for (const Isa other : runs) {
+      if (other <= cap) {
+        EXPECT_LE(other, chosen) << detail::isa_name(cap) << " left out the faster " << detail::isa_name(other);
+      }
+    }
+  }
+  EXPECT_EQ(detail::best_isa_under(Isa::baseline), Isa::baseline);
+  EXPECT_EQ(detail::best_isa_under(Isa::avx512), runs.back());
 }
 
 }  // namespace

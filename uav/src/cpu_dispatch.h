@@ -29,6 +29,10 @@
 #define UAV_TARGET_BASELINE
 #endif
 
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace uav::detail {
@@ -49,11 +53,42 @@ enum class Isa { baseline, avx2, avx512 };
 #endif
 }
 
-/// The fastest instruction set this CPU runs, decided once per process.
+/// `isa` as UAVCOSIM_ISA spells it.
+[[nodiscard]] inline const char* isa_name(Isa isa) {
+  switch (isa) {
+    case Isa::avx512: return "avx512";
+    case Isa::avx2: return "avx2";
+    case Isa::baseline: break;
+  }
+  return "baseline";
+}
+
+/// The highest build UAVCOSIM_ISA = `value` lets the kernels use: "baseline", "avx2" or "avx512"; null or
+/// empty, no cap (avx512). Throws std::invalid_argument naming UAVCOSIM_ISA for anything else.
+[[nodiscard]] inline Isa parse_isa_cap(const char* value) {
+  if (value == nullptr || *value == '\0') return Isa::avx512;
+  const std::string_view text(value);
+  for (const Isa isa : {Isa::baseline, Isa::avx2, Isa::avx512})
+    if (text == isa_name(isa)) return isa;
+  throw std::invalid_argument("UAVCOSIM_ISA = \"" + std::string(text) +
+                              "\": must be baseline, avx2 or avx512 (the highest build of the hot kernels to use), "
+                              "or unset for the fastest this CPU runs");
+}
+
+/// The fastest instruction set this CPU runs at or below `cap`.
+[[nodiscard]] inline Isa best_isa_under(Isa cap) {
+  for (const Isa isa : {Isa::avx512, Isa::avx2})
+    if (isa <= cap && isa_available(isa)) return isa;
+  return Isa::baseline;
+}
+
+/// The instruction set the kernels run, decided once per process: the fastest this CPU runs, unless the
+/// environment variable UAVCOSIM_ISA caps it. Why a cap: every build gives the same bits, but some CPUs
+/// lower their clock under AVX-512 (Intel's Skylake-SP and Cascade Lake), where the AVX2 build may be the
+/// faster one, and timing the builds against each other needs a way to pick one. Throws as
+/// parse_isa_cap (on every call while the variable is wrong).
 [[nodiscard]] inline Isa best_isa() {
-  static const Isa best = isa_available(Isa::avx512) ? Isa::avx512
-                          : isa_available(Isa::avx2) ? Isa::avx2
-                                                     : Isa::baseline;
+  static const Isa best = best_isa_under(parse_isa_cap(std::getenv("UAVCOSIM_ISA")));
   return best;
 }
 

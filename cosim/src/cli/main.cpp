@@ -10,6 +10,7 @@
 #include "cosim/scenario.h"
 #include "cosim/sweep_commands.h"
 #include "uav/controller_registry.h"
+#include "uav/kernels.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -124,12 +125,15 @@ constexpr const char* kExitCodes =
     "130 interrupted (Ctrl-C; a sweep also on SIGTERM, and resumes when rerun); 128+N: task or plot whose child was killed by signal N.\n";
 
 // What --version prints: ours and the commit this binary was built from (the build_id summary.json
-// records, build_id.h: one source for both), and libsumo's.
+// records, build_id.h: one source for both), libsumo's, and the build of the hot kernels this CPU runs
+// (uav/kernels.h; the same bits in every build, so it is not in summary.json). Call once UAVCOSIM_ISA is
+// known to be valid.
 std::string version_text() {
   const nlohmann::json& id = cosim::current_build_id();
   const std::string commit = id.value("commit", "unknown");
-  return fmt::format("uavcosim {} (commit {}{})\n{}", id.value("version", "?"), commit.substr(0, 12),
-                     id.value("modified", false) ? ", modified" : "", cosim::libsumo_version());
+  return fmt::format("uavcosim {} (commit {}{})\n{}\nkernels: {} (this CPU runs {}; UAVCOSIM_ISA caps it)",
+                     id.value("version", "?"), commit.substr(0, 12), id.value("modified", false) ? ", modified" : "",
+                     cosim::libsumo_version(), uav::kernel_isa(), fmt::join(uav::kernel_isas_available(), ", "));
 }
 
 // The first argument that is not an option names the subcommand (the program itself has only --help and
@@ -156,6 +160,13 @@ bool subcommand_known(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A wrong UAVCOSIM_ISA is refused here, before any command starts, not at the first kernel of a run.
+  try {
+    (void)uav::kernel_isa();
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "uavcosim: error: {}\n", e.what());
+    return kExitUsage;
+  }
   CLI::App app{"uavcosim: UAV small cells serving a SUMO crowd (Wang & Farooq's QoS-driven swarm)"};
   app.require_subcommand(1);
   // `uavcosim --build-id`: this binary's summary.json build_id as JSON, for scripts that reuse runs
