@@ -115,6 +115,13 @@ if(UAVCOSIM_BUILD_COSIM)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/controller_hashes.sh $<TARGET_FILE:uavcosim> ${PROJECT_SOURCE_DIR} check)
     set_tests_properties(Regression.EveryShippedScenarioUnderEveryBuiltInControllerWritesTheRecordedCsvBytes PROPERTIES
       TIMEOUT 900 LABELS "regression;sumo")
+    # The same bytes from the baseline x86-64 build of the hot kernels (UAVCOSIM_ISA, uav/kernels.h): what a
+    # CPU without AVX2 runs, so that a run repeats on any machine, not only kernel by kernel
+    # (tests/uav/cpu_dispatch_test.cpp) but over 40 s of every scenario, where a last-bit difference grows.
+    add_test(NAME Regression.TheBaselineKernelBuildWritesTheSameRecordedCsvBytes
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/controller_hashes.sh $<TARGET_FILE:uavcosim> ${PROJECT_SOURCE_DIR} check)
+    set_tests_properties(Regression.TheBaselineKernelBuildWritesTheSameRecordedCsvBytes PROPERTIES
+      TIMEOUT 900 ENVIRONMENT "UAVCOSIM_ISA=baseline" LABELS "regression;sumo")
   endif()
 endif()
 
