@@ -178,11 +178,10 @@ class Controller:
         return c
     def control(self, state):
         n = len(state.uav_alive)
-        late = state.time_s >= 1.0
-        if len(self.checks) < 2 or (late and len(self.checks) < 4):
-            self.check(state, late)
+        if len(self.checks) < 2 or (state.time_s >= 1.0 and len(self.checks) < 4):
+            self.check(state)
         return np.zeros((n, 2))
-    def check(self, state, late):
+    def check(self, state):
         for d in (0.0, 0.5, 7.0, 100.0, 282.0, 1000.0, 5000.0):
             got = state.received_power_mw([[d, 0.0]], [[0.0, 0.0]])
             assert got.shape == (1,) and got.dtype == np.float64, (got.shape, got.dtype)
