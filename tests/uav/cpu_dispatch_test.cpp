@@ -64,8 +64,18 @@ TEST(CpuDispatch, TheBestBuildIsTheWidestTheCpuRuns) {
   const Isa widest = detail::isa_available(Isa::avx512) ? Isa::avx512
                      : detail::isa_available(Isa::avx2)  ? Isa::avx2
                                                          : Isa::baseline;
-  EXPECT_EQ(detail::best_isa(), widest);
   const std::vector<Isa> builds = builds_this_cpu_runs();
+  // UAVCOSIM_ISA, which a user may have exported, caps it: then the widest build at or below the cap.
+  const char* cap_text = std::getenv("UAVCOSIM_ISA");
+  if (cap_text == nullptr || *cap_text == '\0') {
+    EXPECT_EQ(detail::best_isa(), widest);
+  } else {
+    const Isa cap = detail::parse_isa_cap(cap_text);
+    Isa capped = Isa::baseline;
+    for (const Isa isa : builds)
+      if (isa <= cap) capped = isa;
+    EXPECT_EQ(detail::best_isa(), capped) << "UAVCOSIM_ISA=" << cap_text;
+  }
   ASSERT_FALSE(builds.empty());
   EXPECT_EQ(builds.front(), Isa::baseline);
   EXPECT_EQ(builds.back(), widest);
