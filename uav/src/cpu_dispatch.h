@@ -30,6 +30,7 @@
 #endif
 
 #include <cstdlib>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -39,6 +40,9 @@ namespace uav::detail {
 
 /// The instruction sets the kernels are built for.
 enum class Isa { baseline, avx2, avx512 };
+
+/// Every build, narrowest first: the one list the functions below walk.
+inline constexpr Isa kIsas[] = {Isa::baseline, Isa::avx2, Isa::avx512};
 
 /// Whether this CPU (and this build) can run `isa`'s kernels.
 [[nodiscard]] inline bool isa_available(Isa isa) {
@@ -68,7 +72,7 @@ enum class Isa { baseline, avx2, avx512 };
 [[nodiscard]] inline Isa parse_isa_cap(const char* value) {
   if (value == nullptr || *value == '\0') return Isa::avx512;
   const std::string_view text(value);
-  for (const Isa isa : {Isa::baseline, Isa::avx2, Isa::avx512})
+  for (const Isa isa : kIsas)
     if (text == isa_name(isa)) return isa;
   throw std::invalid_argument("UAVCOSIM_ISA = \"" + std::string(text) +
                               "\": must be baseline, avx2 or avx512 (the highest build of the hot kernels to use), "
@@ -77,8 +81,8 @@ enum class Isa { baseline, avx2, avx512 };
 
 /// The fastest instruction set this CPU runs at or below `cap`.
 [[nodiscard]] inline Isa best_isa_under(Isa cap) {
-  for (const Isa isa : {Isa::avx512, Isa::avx2})
-    if (isa <= cap && isa_available(isa)) return isa;
+  for (auto isa = std::rbegin(kIsas); isa != std::rend(kIsas); ++isa)
+    if (*isa <= cap && isa_available(*isa)) return *isa;
   return Isa::baseline;
 }
 
@@ -95,7 +99,7 @@ enum class Isa { baseline, avx2, avx512 };
 /// Every instruction set this CPU runs, baseline first (tests compare the builds' bits).
 [[nodiscard]] inline std::vector<Isa> available_isas() {
   std::vector<Isa> isas;
-  for (const Isa isa : {Isa::baseline, Isa::avx2, Isa::avx512})
+  for (const Isa isa : kIsas)
     if (isa_available(isa)) isas.push_back(isa);
   return isas;
 }
